@@ -1,0 +1,53 @@
+#pragma once
+/// Data: state, inputs, stage outputs and workspace for one Model (MuJoCo
+/// mjData). Preallocated by the constructor; nothing in a step allocates.
+/// One Data per thread makes parallel sweeps safe.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "snakesim/model/model.hpp"
+
+namespace snakesim {
+
+struct Data {
+  explicit Data(const Model& model);
+
+  // ---- state ---------------------------------------------------------------
+  double time = 0.0;
+  Eigen::VectorXd q;         ///< (nv) x, y, heading of link 0, then joint angles (rad)
+  Eigen::VectorXd v;         ///< (nv) their rates
+  Eigen::VectorXd act;       ///< (na) states of force laws and controllers
+
+  // ---- inputs --------------------------------------------------------------
+  Eigen::VectorXd qfrc_actuator;  ///< (nv) generalised actuator forces (N m at joints)
+  Eigen::VectorXd qfrc_passive;   ///< (nv) springs and dampers between dofs
+  /// (nbody) external wrench on each body, body coordinates at body origin.
+  std::vector<Vec3> f_ext;
+
+  // ---- stage outputs -------------------------------------------------------
+  std::vector<Transform2> X_parent;  ///< (nbody) body in parent at current q
+  std::vector<Transform2> X_world;   ///< (nbody) body in world
+  std::vector<Vec3> V;               ///< (nbody) body twist in body coordinates
+  Eigen::VectorXd qacc;              ///< (nv) accelerations
+  Eigen::VectorXd act_dot;           ///< (na)
+  Eigen::MatrixXd M;                 ///< (nv, nv) mass matrix, from crba()
+
+  // ---- workspace -----------------------------------------------------------
+  std::vector<Vec3> c;               ///< velocity-product accelerations
+  std::vector<Vec3> a;               ///< body accelerations
+  std::vector<Mat3> IA;              ///< articulated inertias
+  std::vector<Vec3> pA;              ///< articulated bias forces
+  std::vector<Vec3> U;
+  Eigen::VectorXd D, u;
+  std::vector<Vec3> f;               ///< RNEA body forces
+  std::vector<Mat3> Ic;              ///< CRBA composite inertias
+  /// (nv) hybrid dynamics: 1 where the dof's acceleration is prescribed.
+  std::vector<char> prescribed;
+
+  /// Sizes the act vectors (force-law and controller states). Called when a
+  /// System is assembled, never inside a step.
+  void resizeAct(int na);
+};
+
+}  // namespace snakesim

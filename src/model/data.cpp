@@ -1,0 +1,36 @@
+#include "snakesim/model/data.hpp"
+
+namespace snakesim {
+
+Data::Data(const Model& model) {
+  const int nb = model.nbody;
+  const int nv = model.nv;
+  q = Eigen::VectorXd::Zero(nv);
+  v = Eigen::VectorXd::Zero(nv);
+  qfrc_actuator = Eigen::VectorXd::Zero(nv);
+  qfrc_passive = Eigen::VectorXd::Zero(nv);
+  f_ext.assign(nb, Vec3::Zero());
+  X_parent.assign(nb, Transform2{});
+  X_world.assign(nb, Transform2{});
+  V.assign(nb, Vec3::Zero());
+  qacc = Eigen::VectorXd::Zero(nv);
+  M = Eigen::MatrixXd::Zero(nv, nv);
+  c.assign(nb, Vec3::Zero());
+  a.assign(nb, Vec3::Zero());
+  IA.assign(nb, Mat3::Zero());
+  pA.assign(nb, Vec3::Zero());
+  U.assign(nb, Vec3::Zero());
+  D = Eigen::VectorXd::Zero(nb);
+  u = Eigen::VectorXd::Zero(nb);
+  f.assign(nb, Vec3::Zero());
+  Ic.assign(nb, Mat3::Zero());
+  prescribed.assign(nb, 0);
+  resizeAct(0);
+}
+
+void Data::resizeAct(int na) {
+  act = Eigen::VectorXd::Zero(na);
+  act_dot = Eigen::VectorXd::Zero(na);
+}
+
+}  // namespace snakesim

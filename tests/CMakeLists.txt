@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per test file under tests/<folder>/, registered by name.
+file(GLOB_RECURSE SNAKESIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${SNAKESIM_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE snakesim::snakesim GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SNAKESIM_BINARY="$<TARGET_FILE:snakesim>"
+    SNAKESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(${name} snakesim)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+# Extra ctest entries (browser tests, CLI checks) live in tests/*.cmake.
+file(GLOB SNAKESIM_TEST_CMAKE CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(f ${SNAKESIM_TEST_CMAKE})
+  include(${f})
+endforeach()

@@ -25,7 +25,17 @@ Data::Data(const Model& model) {
   f.assign(nb, Vec3::Zero());
   Ic.assign(nb, Mat3::Zero());
   prescribed.assign(nb, 0);
+  ref.resize(model.njoint());
+  qacc_cmd = Eigen::VectorXd::Zero(nv);
+  tau_hybrid = Eigen::VectorXd::Zero(nv);
   resizeAct(0);
+}
+
+void JointReference::resize(int njoint) {
+  phi = Eigen::VectorXd::Zero(njoint);
+  phi_dot = Eigen::VectorXd::Zero(njoint);
+  phi_ddot = Eigen::VectorXd::Zero(njoint);
+  tau = Eigen::VectorXd::Zero(njoint);
 }
 
 void Data::resizeAct(int na) {

@@ -10,6 +10,13 @@
 
 namespace snakesim {
 
+/// Joint reference of a gait for the n-1 joints (preallocated workspace).
+struct JointReference {
+  Eigen::VectorXd phi, phi_dot, phi_ddot;  ///< (njoint) rad, rad/s, rad/s^2
+  Eigen::VectorXd tau;                     ///< (njoint) open-loop torques, N m
+  void resize(int njoint);
+};
+
 struct Data {
   explicit Data(const Model& model);
 
@@ -44,6 +51,9 @@ struct Data {
   std::vector<Mat3> Ic;              ///< CRBA composite inertias
   /// (nv) hybrid dynamics: 1 where the dof's acceleration is prescribed.
   std::vector<char> prescribed;
+  JointReference ref;                ///< gait reference at data.time
+  Eigen::VectorXd qacc_cmd;          ///< (nv) commanded accelerations (hybrid solve)
+  Eigen::VectorXd tau_hybrid;        ///< (nv) generalised forces from the hybrid solve
 
   /// Sizes the act vectors (force-law and controller states). Called when a
   /// System is assembled, never inside a step.

@@ -1,0 +1,63 @@
+#pragma once
+/// Gaits: joint references phi*(t), phi*'(t), phi*''(t) for the n-1 joints
+/// (joint i between link i and link i+1, link 0 the tail), or open-loop joint
+/// torques. Joint angle phi_i = theta_{i+1} - theta_i.
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "snakesim/model/data.hpp"
+
+namespace snakesim {
+
+/// Serpenoid curve (paper 002 eqs 1-5, paper 004 eqs 7-8). The virtual
+/// displacement s(t) of the tail along the curve moves at `speed`, or, with
+/// accel > 0 and duration T, follows paper 004's trapezoidal profile
+/// (s'' = a for t < T/10, 0 until 9T/10, -a after).
+struct SerpenoidGait {
+  double alpha = 0.5;       ///< initial winding angle alpha_0 (rad)
+  double K_n = 1.0;         ///< number of S-shapes (undulations) along the body
+  double body_length = 0;   ///< L (m); 0 = the sum of the link lengths
+  double speed = 0.1;       ///< s' (m/s) when accel == 0
+  double accel = 0.0;       ///< a (m/s^2) of paper 004's profile; 0 = constant speed
+  double profile_T = 8.0;   ///< T (s) of paper 004's profile
+};
+
+/// General sinusoid (paper 001 eq 22): phi_i* = alpha g(i,n) sin(omega t + (i-1) delta) + phi_0
+/// with g = 1 (lateral undulation) or g = (n-i)/(n+1) (eel-like), i = 1..n-1.
+struct SinusoidGait {
+  enum class Scaling { kLateralUndulation, kEelLike };
+  double alpha = 0.5;   ///< rad
+  double omega = 2.0;   ///< rad/s
+  double delta = 0.5;   ///< rad, phase shift between joints
+  double phi0 = 0.0;    ///< rad, joint offset (turning)
+  Scaling scaling = Scaling::kLateralUndulation;
+};
+
+/// Travelling torque wave (paper 004 eq 14): tau_i = tau_max sin(2 pi i / n - omega t),
+/// i = 1..n-1. Open loop: no joint reference.
+struct TorqueWaveGait {
+  double tau_max = 0.8;  ///< N m (paper 004)
+  double omega = 3.0;    ///< rad/s (paper 004 does not state it: see experiments/)
+};
+
+/// paper 002 eq 3 with derivatives (eqs 4-5 as derived; see gaits/serpenoid.cpp).
+/// n: number of links, L: body length (m).
+void serpenoidReference(const SerpenoidGait& g, int n, double L, double t, JointReference& ref);
+
+/// paper 001 eq 22 and its time derivatives.
+void sinusoidReference(const SinusoidGait& g, int n, double t, JointReference& ref);
+
+/// paper 004 eq 14; writes ref.tau, zeroes the angle references.
+void torqueWaveReference(const TorqueWaveGait& g, int n, double t, JointReference& ref);
+
+/// Virtual displacement s(t), s'(t), s''(t) of the serpenoid curve.
+struct CurveMotion { double s, s_dot, s_ddot; };
+CurveMotion serpenoidCurveMotion(const SerpenoidGait& g, double t);
+
+/// Period of the gait (s), if it has one (for averaging over whole cycles).
+std::optional<double> gaitPeriod(const SerpenoidGait& g, double L);
+std::optional<double> gaitPeriod(const SinusoidGait& g);
+std::optional<double> gaitPeriod(const TorqueWaveGait& g);
+
+}  // namespace snakesim

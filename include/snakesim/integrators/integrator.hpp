@@ -1,0 +1,45 @@
+#pragma once
+/// Integrators behind one interface. The state is (q, v, act) in a Data; the
+/// right-hand side is System::forward.
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "snakesim/sim/system.hpp"
+
+namespace snakesim {
+
+struct IntegratorParams {
+  enum class Type { kRK4, kSemiImplicitEuler, kDormandPrince };
+  Type type = Type::kRK4;
+  double dt = 1e-4;      ///< fixed step, or first step of an adaptive method (s)
+  double rtol = 1e-6;    ///< adaptive only
+  double atol = 1e-8;    ///< adaptive only
+  double dt_min = 1e-12; ///< adaptive only: below this the run fails
+  double dt_max = 0.0;   ///< adaptive only; 0 = no limit beyond the output interval
+};
+
+std::string integratorName(IntegratorParams::Type type);
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// Advances data by at most dt_max (s) and returns the step taken (s). A
+  /// fixed-step method takes min(dt, dt_max). data.qacc etc. are left at the
+  /// last stage evaluated. Allocates nothing.
+  virtual double step(const System& system, Data& data, double dt_max) = 0;
+  /// Right-hand side evaluations so far.
+  long evaluations() const { return evaluations_; }
+  /// Steps rejected by error control so far (adaptive methods).
+  long rejected() const { return rejected_; }
+
+ protected:
+  long evaluations_ = 0;
+  long rejected_ = 0;
+};
+
+/// Creates an integrator with its workspace sized for `system`.
+std::unique_ptr<Integrator> makeIntegrator(const IntegratorParams& params, const System& system);
+
+}  // namespace snakesim

@@ -17,6 +17,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # The library: every .cpp under src/ (one file per component; adding a force
 # law is one file plus one registration line).
@@ -26,7 +27,7 @@ add_library(snakesim::snakesim ALIAS snakesim_lib)
 set_target_properties(snakesim_lib PROPERTIES OUTPUT_NAME snakesim)
 target_include_directories(snakesim_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(snakesim_lib PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp Threads::Threads)
+target_link_libraries(snakesim_lib PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(snakesim_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -1,0 +1,109 @@
+#include "snakesim/metrics/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "snakesim/dynamics/kinematics.hpp"
+
+namespace snakesim {
+
+namespace {
+
+// Initial tail-to-head direction: from the tail end of link 1 to the head tip.
+Vec2 tailToHead(const Model& model, const Data& data) {
+  const int head = model.link_body.back();
+  const Vec2 tip = data.X_world[head].transformPoint(Vec2(model.link_length.back(), 0.0));
+  const Vec2 tail = data.X_world[model.link_body.front()].r;
+  const Vec2 d = tip - tail;
+  return d.norm() > 0.0 ? Vec2(d / d.norm()) : Vec2(Vec2::UnitX());
+}
+
+}  // namespace
+
+MetricsAccumulator::MetricsAccumulator(const System& system, const Data& data0, std::optional<Vec2> forward)
+    : system_(system), period_(system.gaitPeriod()) {
+  const Model& model = system.model();
+  m_.com_start_m = centerOfMass(model, data0);
+  m_.forward_direction = forward ? Vec2(forward->normalized()) : tailToHead(model, data0);
+  t_prev_ = data0.time;
+  prev_ = sample(data0);
+}
+
+MetricsAccumulator::Sample MetricsAccumulator::sample(const Data& data) const {
+  const Model& model = system_.model();
+  Sample s{0.0, 0.0, 0.0, 0.0};
+  for (int j = 0; j < model.njoint(); ++j) {
+    const int d = model.joint_dof[j];
+    const double tau = data.qfrc_actuator[d];
+    // paper 001 eq 27 integrand |u_i phi_i'|, and the net power u_i phi_i'
+    s.power_abs += std::abs(tau * data.v[d]);
+    s.power_net += tau * data.v[d];
+    // paper 004 eq 13: square-sum of torques
+    s.tau_sq += tau * tau;
+  }
+  // normal-direction slip: mean over links of |v_n| at the CoM
+  for (int i = 0; i < model.nlink; ++i) s.slip += std::abs(comVelocityBody(model, data, model.link_body[i]).y());
+  s.slip /= model.nlink;
+  return s;
+}
+
+void MetricsAccumulator::update(const Data& data) {
+  const Sample s = sample(data);
+  const double h = data.time - t_prev_;
+  // trapezoidal rule over the step
+  const double de_abs = 0.5 * h * (s.power_abs + prev_.power_abs);
+  e_abs_ += de_abs;
+  e_net_ += 0.5 * h * (s.power_net + prev_.power_net);
+  tau_sq_int_ += 0.5 * h * (s.tau_sq + prev_.tau_sq);
+  slip_int_ += 0.5 * h * (s.slip + prev_.slip);
+  // energy at the end of each whole gait cycle (linear within the step)
+  if (period_ && *period_ > 0.0) {
+    // a cycle boundary within 1e-9 of a period counts as reached (round-off)
+    while (h > 0.0 && data.time >= (cycles_ + 1) * *period_ - 1e-9 * *period_) {
+      const double t_cycle = std::min(data.time, (cycles_ + 1) * *period_);
+      const double frac = std::clamp((t_cycle - t_prev_) / h, 0.0, 1.0);
+      cycle_energy_ = e_abs_ - de_abs + frac * de_abs;
+      cycle_time_ = t_cycle;
+      ++cycles_;
+    }
+  }
+  t_prev_ = data.time;
+  prev_ = s;
+}
+
+Metrics MetricsAccumulator::finish(const Data& data) const {
+  const Model& model = system_.model();
+  Metrics m = m_;
+  const double T = data.time;
+  m.duration_s = T;
+  m.com_end_m = centerOfMass(model, data);
+  const Vec2 dp = m.com_end_m - m.com_start_m;
+  m.com_displacement_m = dp.norm();
+  m.forward_distance_m = dp.dot(m.forward_direction);
+  m.energy_abs_J = e_abs_;
+  m.energy_net_J = e_net_;
+  if (T > 0.0) {
+    // paper 001 eq 24
+    m.average_speed_m_per_s = m.com_displacement_m / T;
+    m.forward_velocity_m_per_s = m.forward_distance_m / T;
+    // paper 001 eq 28 over the run
+    m.average_power_W = e_abs_ / T;
+    m.mean_square_torque_N2m2 = tau_sq_int_ / T;
+    m.mean_normal_slip_m_per_s = slip_int_ / T;
+  }
+  m.gait_cycles = cycles_;
+  if (cycles_ > 0 && cycle_time_ > 0.0) m.average_power_cycles_W = cycle_energy_ / cycle_time_;
+  m.normal_slip_distance_m = slip_int_;
+  if (m.com_displacement_m > 0.0) {
+    // paper 002 eq 14: energy over distance travelled
+    m.energy_per_distance_J_per_m = e_abs_ / m.com_displacement_m;
+    m.cost_of_transport = e_abs_ / (model.totalMass() * model.g * m.com_displacement_m);
+  }
+  // paper 004 eq 13, as derived (the extraction lost the formula): distance
+  // over the product of the normal slip and the mean square torque
+  if (m.normal_slip_distance_m > 0.0 && m.mean_square_torque_N2m2 > 0.0)
+    m.locomotive_efficiency = m.com_displacement_m / (m.normal_slip_distance_m * m.mean_square_torque_N2m2);
+  return m;
+}
+
+}  // namespace snakesim

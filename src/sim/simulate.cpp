@@ -1,0 +1,139 @@
+#include "snakesim/sim/simulate.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "snakesim/dynamics/kinematics.hpp"
+
+namespace snakesim {
+
+int Table::column(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::vector<std::string> trajectoryColumns(const System& system) {
+  const int nj = system.model().njoint();
+  std::vector<std::string> c = {"time_s",   "base_x_m",       "base_y_m",       "base_heading_rad",
+                                "com_x_m",  "com_y_m",        "com_vx_m_per_s", "com_vy_m_per_s",
+                                "forward_velocity_m_per_s"};
+  for (int i = 1; i <= nj; ++i) c.push_back(fmt::format("phi_{}_rad", i));
+  for (int i = 1; i <= nj; ++i) c.push_back(fmt::format("phi_dot_{}_rad_per_s", i));
+  for (int i = 1; i <= nj; ++i) c.push_back(fmt::format("tau_{}_Nm", i));
+  for (int i = 1; i <= nj; ++i) c.push_back(fmt::format("phi_ref_{}_rad", i));
+  c.push_back("power_abs_W");
+  c.push_back("kinetic_energy_J");
+  c.push_back("potential_energy_J");
+  return c;
+}
+
+namespace {
+
+// One trajectory row at data's current state (outputs of forward() valid).
+void appendRow(const System& system, const Data& data, const Vec2& forward, std::vector<double>& out) {
+  const Model& m = system.model();
+  const Vec2 com = centerOfMass(m, data);
+  const Vec2 vcom = centerOfMassVelocity(m, data);
+  out.push_back(data.time);
+  out.push_back(data.q[0]);
+  out.push_back(data.q[1]);
+  out.push_back(data.q[2]);
+  out.push_back(com.x());
+  out.push_back(com.y());
+  out.push_back(vcom.x());
+  out.push_back(vcom.y());
+  out.push_back(vcom.dot(forward));
+  for (int d : m.joint_dof) out.push_back(data.q[d]);
+  for (int d : m.joint_dof) out.push_back(data.v[d]);
+  for (int d : m.joint_dof) out.push_back(data.qfrc_actuator[d]);
+  for (int j = 0; j < m.njoint(); ++j) out.push_back(data.ref.phi[j]);
+  double p = 0.0;
+  for (int d : m.joint_dof) p += std::abs(data.qfrc_actuator[d] * data.v[d]);
+  out.push_back(p);
+  out.push_back(kineticEnergy(m, data));
+  out.push_back(potentialEnergy(m, data));
+}
+
+// Name of the first non-finite state entry, or "" if all are finite.
+std::string firstBadQuantity(const System& system, const Data& data) {
+  const Model& m = system.model();
+  for (int i = 0; i < m.nv; ++i)
+    if (!std::isfinite(data.q[i])) return fmt::format("q of {} = {}", m.body_name[i], data.q[i]);
+  for (int i = 0; i < m.nv; ++i)
+    if (!std::isfinite(data.v[i])) return fmt::format("velocity of {} = {}", m.body_name[i], data.v[i]);
+  for (int i = 0; i < data.act.size(); ++i)
+    if (!std::isfinite(data.act[i])) return fmt::format("force-law state act[{}] = {}", i, data.act[i]);
+  for (int i = 0; i < m.nv; ++i)
+    if (!std::isfinite(data.qacc[i])) return fmt::format("acceleration of {} = {}", m.body_name[i], data.qacc[i]);
+  return "";
+}
+
+}  // namespace
+
+RunResult simulate(const System& system, Data& data, const IntegratorParams& integrator_params,
+                   const RunOptions& options, const std::function<void(double)>& progress) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  RunResult result;
+  auto integrator = makeIntegrator(integrator_params, system);
+  const double t0 = data.time;
+  const double t_end = t0 + options.duration;
+  // outputs at the initial state
+  system.forward(data);
+  MetricsAccumulator metrics(system, data, options.forward);
+  result.trajectory.columns = trajectoryColumns(system);
+  const double out_dt = options.output_rate > 0.0 ? 1.0 / options.output_rate : 0.0;
+  const size_t expected_rows =
+      out_dt > 0.0 ? static_cast<size_t>(options.duration / out_dt) + 2
+                   : static_cast<size_t>(options.duration / integrator_params.dt) + 2;
+  result.trajectory.values.reserve(expected_rows * result.trajectory.columns.size());
+  // forward direction used in the velocity column: the metrics' one
+  const Vec2 fwd = metrics.finish(data).forward_direction;
+  appendRow(system, data, fwd, result.trajectory.values);
+  std::string bad = firstBadQuantity(system, data);
+  long k_out = 1;
+  double next_progress = 0.01;
+  // a time within this of a target counts as reached (round-off of sums of steps)
+  const double eps = 1e-9 * std::max(1.0, std::abs(t_end));
+  while (bad.empty() && data.time < t_end - eps) {
+    // land exactly on output times and on the end
+    double limit = t_end - data.time;
+    if (out_dt > 0.0) limit = std::min(limit, t0 + k_out * out_dt - data.time);
+    if (limit <= eps) limit = std::min(t_end - data.time, out_dt > 0.0 ? out_dt : t_end - data.time);
+    try {
+      integrator->step(system, data, limit);
+    } catch (const std::exception& e) {
+      bad = e.what();
+      break;
+    }
+    ++result.steps;
+    bad = firstBadQuantity(system, data);
+    if (!bad.empty()) break;
+    metrics.update(data);
+    const bool at_end = data.time >= t_end - eps;
+    if (out_dt == 0.0 || data.time >= t0 + k_out * out_dt - eps || at_end) {
+      appendRow(system, data, fwd, result.trajectory.values);
+      while (out_dt > 0.0 && t0 + k_out * out_dt <= data.time + eps) ++k_out;
+    }
+    if (progress && (data.time - t0) / options.duration >= next_progress) {
+      progress((data.time - t0) / options.duration);
+      next_progress += 0.01;
+    }
+  }
+  if (!bad.empty()) {
+    result.completed = false;
+    result.failure_time = data.time;
+    result.failure = fmt::format("run diverged at t = {:.6g} s: {}", data.time, bad);
+  } else {
+    result.completed = true;
+  }
+  result.metrics = metrics.finish(data);
+  result.evaluations = integrator->evaluations();
+  result.rejected = integrator->rejected();
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return result;
+}
+
+}  // namespace snakesim

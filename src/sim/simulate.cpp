@@ -27,6 +27,8 @@ std::vector<std::string> trajectoryColumns(const System& system) {
   c.push_back("power_abs_W");
   c.push_back("kinetic_energy_J");
   c.push_back("potential_energy_J");
+  // columns the force elements report (contact, springs, fluid, ...)
+  for (const auto& e : system.elements()) e->outputColumns(system.model(), c);
   return c;
 }
 
@@ -55,6 +57,8 @@ void appendRow(const System& system, const Data& data, const Vec2& forward, std:
   out.push_back(p);
   out.push_back(kineticEnergy(m, data));
   out.push_back(potentialEnergy(m, data));
+  for (size_t k = 0; k < system.elements().size(); ++k)
+    system.elements()[k]->outputValues(m, data, system.actOffset(static_cast<int>(k)), out);
 }
 
 // Name of the first non-finite state entry, or "" if all are finite.

@@ -4,6 +4,7 @@
 /// (paper 004 eq 4) declares states in data.act and writes their rates.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "snakesim/model/data.hpp"
 
@@ -21,6 +22,12 @@ class ForceElement {
   /// Adds wrenches to data.f_ext / data.qfrc_passive and writes
   /// data.act_dot[act_offset ...]. Needs forwardKinematics. Allocates nothing.
   virtual void apply(const Model& model, Data& data, int act_offset) const = 0;
+  /// Extra trajectory columns this element reports (appended in order, SI
+  /// units in the names, e.g. "contact_count", "spring_tau_1_Nm").
+  virtual void outputColumns(const Model& /*model*/, std::vector<std::string>& /*names*/) const {}
+  /// Values of those columns at data's state (forward() evaluated there).
+  virtual void outputValues(const Model& /*model*/, const Data& /*data*/, int /*act_offset*/,
+                            std::vector<double>& /*out*/) const {}
 };
 
 }  // namespace snakesim

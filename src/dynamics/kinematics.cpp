@@ -2,25 +2,6 @@
 
 namespace snakesim {
 
-Transform2 jointTransform(const Model& model, int i, double q) {
-  const Transform2& T = model.X_tree[i];
-  switch (model.joint_type[i]) {
-    case JointType::kSlideX: return T.compose(Transform2::make(0.0, Vec2(q, 0.0)));
-    case JointType::kSlideY: return T.compose(Transform2::make(0.0, Vec2(0.0, q)));
-    case JointType::kRevolute: break;
-  }
-  return T.compose(Transform2::make(model.gear[i] * q, Vec2::Zero()));
-}
-
-Vec3 motionSubspace(const Model& model, int i) {
-  switch (model.joint_type[i]) {
-    case JointType::kSlideX: return {0.0, 1.0, 0.0};
-    case JointType::kSlideY: return {0.0, 0.0, 1.0};
-    case JointType::kRevolute: break;
-  }
-  return {model.gear[i], 0.0, 0.0};
-}
-
 void forwardKinematics(const Model& model, Data& data) {
   for (int i = 0; i < model.nbody; ++i) {
     const int p = model.parent[i];
@@ -28,7 +9,9 @@ void forwardKinematics(const Model& model, Data& data) {
     data.X_parent[i] = jointTransform(model, i, data.q[i]);
     data.X_world[i] = p < 0 ? data.X_parent[i] : data.X_world[p].compose(data.X_parent[i]);
     // twist: v_i = iX_p v_p + S_i qdot_i
-    const Vec3 vJ = motionSubspace(model, i) * data.v[i];
+    const JointAxis ax = jointAxis(model, i);
+    Vec3 vJ = Vec3::Zero();
+    vJ[ax.axis] = ax.scale * data.v[i];
     const Vec3 v_parent = p < 0 ? Vec3::Zero() : data.V[p];
     data.V[i] = data.X_parent[i].applyMotion(v_parent) + vJ;
     // velocity-product acceleration c_i = v_i x vJ (S_i constant in body frame)

@@ -83,10 +83,50 @@ struct Transform2 {
   }
 };
 
-/// Inertia transform to the parent: I_P = (C_X_P)^T I_C (C_X_P).
-inline Mat3 transformInertiaToParent(const Transform2& X, const Mat3& I_C) {
-  const Mat3 Xm = X.matrix();
-  return Xm.transpose() * I_C * Xm;
+/// Inertia transform to the parent: I_P = (C_X_P)^T I_C (C_X_P), for a
+/// symmetric I_C; written out for the planar X = [1 0 0; p R^T] (about 40
+/// flops instead of two 3x3 products).
+inline Mat3 transformInertiaToParent(const Transform2& X, const Mat3& I) {
+  const double c = X.c, s = X.s;
+  // first column of X below the diagonal block: p = R^T (-r_y, r_x)
+  const double p = -c * X.r.y() + s * X.r.x();
+  const double q = s * X.r.y() + c * X.r.x();
+  const double a = I(0, 0), b = I(0, 1), e = I(0, 2), d = I(1, 1), f = I(1, 2), h = I(2, 2);
+  // Y = I X (columns)
+  const double y00 = a + p * b + q * e, y10 = b + p * d + q * f, y20 = e + p * f + q * h;
+  const double y11 = c * d - s * f, y21 = c * f - s * h;
+  const double y12 = s * d + c * f, y22 = s * f + c * h;
+  const double y01 = c * b - s * e, y02 = s * b + c * e;
+  // Z = X^T Y (symmetric)
+  Mat3 Z;
+  Z(0, 0) = y00 + p * y10 + q * y20;
+  Z(0, 1) = Z(1, 0) = y01 + p * y11 + q * y21;
+  Z(0, 2) = Z(2, 0) = y02 + p * y12 + q * y22;
+  Z(1, 1) = c * y11 - s * y21;
+  Z(1, 2) = Z(2, 1) = c * y12 - s * y22;
+  Z(2, 2) = s * y12 + c * y22;
+  return Z;
+}
+
+/// The same transform for an inertia whose first row and column are zero
+/// (the articulated inertia past a free revolute joint, Ia S = 0): only its
+/// symmetric 2x2 linear block A (a11, a12, a22) is read. About 20 flops.
+inline Mat3 transformInertiaToParentLinear(const Transform2& X, double a11, double a12, double a22) {
+  const double c = X.c, s = X.s;
+  const double p = -c * X.r.y() + s * X.r.x();
+  const double q = s * X.r.y() + c * X.r.x();
+  // w = A P; Z00 = P^T A P; Z[1:2, 0] = R A P; Z[1:2, 1:2] = R A R^T
+  const double w0 = a11 * p + a12 * q, w1 = a12 * p + a22 * q;
+  const double b00 = c * a11 - s * a12, b01 = c * a12 - s * a22;
+  const double b10 = s * a11 + c * a12, b11 = s * a12 + c * a22;
+  Mat3 Z;
+  Z(0, 0) = p * w0 + q * w1;
+  Z(1, 0) = Z(0, 1) = c * w0 - s * w1;
+  Z(2, 0) = Z(0, 2) = s * w0 + c * w1;
+  Z(1, 1) = b00 * c - b01 * s;
+  Z(1, 2) = Z(2, 1) = b00 * s + b01 * c;
+  Z(2, 2) = b10 * s + b11 * c;
+  return Z;
 }
 
 /// Motion cross product m1 x m2 (Featherstone crm, planar).

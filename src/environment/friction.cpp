@@ -1,5 +1,6 @@
 #include "snakesim/environment/friction.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace snakesim {
@@ -16,8 +17,13 @@ Vec2 viscousFriction_L(const Vec2& v_L, const ViscousFriction& p, double m) {
 }
 
 Vec2 coulombFriction_L(const Vec2& v_L, const CoulombFriction& p, double N) {
-  // paper 002 eq 15, per direction: -m g mu_e sign(v_e), linear below v_c
-  return Vec2(-N * p.mu_t * regularisedSign(v_L.x(), p.v_c), -N * p.mu_n * regularisedSign(v_L.y(), p.v_c));
+  if (p.per_component) {
+    // paper 002 eq 15, per direction: -m g mu_e sign(v_e), linear below v_c
+    return Vec2(-N * p.mu_t * regularisedSign(v_L.x(), p.v_c), -N * p.mu_n * regularisedSign(v_L.y(), p.v_c));
+  }
+  // paper 002 eq 15 applied to the slip speed |v|: the direction of v, linear below v_c
+  const double scale = N / std::max(v_L.norm(), p.v_c);
+  return Vec2(-p.mu_t * scale * v_L.x(), -p.mu_n * scale * v_L.y());
 }
 
 namespace {

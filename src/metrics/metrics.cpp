@@ -25,6 +25,7 @@ MetricsAccumulator::MetricsAccumulator(const System& system, const Data& data0, 
   const Model& model = system.model();
   m_.com_start_m = centerOfMass(model, data0);
   m_.forward_direction = forward ? Vec2(forward->normalized()) : tailToHead(model, data0);
+  t0_ = data0.time;
   t_prev_ = data0.time;
   prev_ = sample(data0);
 }
@@ -33,7 +34,8 @@ MetricsAccumulator::Sample MetricsAccumulator::sample(const Data& data) const {
   const Model& model = system_.model();
   Sample s{0.0, 0.0, 0.0, 0.0};
   for (int j = 0; j < model.njoint(); ++j) {
-    const int d = model.joint_dof[j];
+    // the actuator's own dof: the rotor of a series elastic actuator, else the joint
+    const int d = model.actuatorDof(j);
     const double tau = data.qfrc_actuator[d];
     // paper 001 eq 27 integrand |u_i phi_i'|, and the net power u_i phi_i'
     s.power_abs += std::abs(tau * data.v[d]);
@@ -59,11 +61,12 @@ void MetricsAccumulator::update(const Data& data) {
   // energy at the end of each whole gait cycle (linear within the step)
   if (period_ && *period_ > 0.0) {
     // a cycle boundary within 1e-9 of a period counts as reached (round-off)
-    while (h > 0.0 && data.time >= (cycles_ + 1) * *period_ - 1e-9 * *period_) {
-      const double t_cycle = std::min(data.time, (cycles_ + 1) * *period_);
+    // (whole cycles counted from the start of the run, t0)
+    while (h > 0.0 && data.time >= t0_ + (cycles_ + 1) * *period_ - 1e-9 * *period_) {
+      const double t_cycle = std::min(data.time, t0_ + (cycles_ + 1) * *period_);
       const double frac = std::clamp((t_cycle - t_prev_) / h, 0.0, 1.0);
       cycle_energy_ = e_abs_ - de_abs + frac * de_abs;
-      cycle_time_ = t_cycle;
+      cycle_time_ = t_cycle - t0_;
       ++cycles_;
     }
   }
@@ -74,7 +77,8 @@ void MetricsAccumulator::update(const Data& data) {
 Metrics MetricsAccumulator::finish(const Data& data) const {
   const Model& model = system_.model();
   Metrics m = m_;
-  const double T = data.time;
+  // averages over the run's own duration (it may start at t0 != 0)
+  const double T = data.time - t0_;
   m.duration_s = T;
   m.com_end_m = centerOfMass(model, data);
   const Vec2 dp = m.com_end_m - m.com_start_m;

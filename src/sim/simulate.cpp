@@ -50,10 +50,15 @@ void appendRow(const System& system, const Data& data, const Vec2& forward, std:
   out.push_back(vcom.dot(forward));
   for (int d : m.joint_dof) out.push_back(data.q[d]);
   for (int d : m.joint_dof) out.push_back(data.v[d]);
-  for (int d : m.joint_dof) out.push_back(data.qfrc_actuator[d]);
+  // actuator torques and power on the dof each actuator drives (the rotor of
+  // a series elastic actuator, else the joint)
+  for (int j = 0; j < m.njoint(); ++j) out.push_back(data.qfrc_actuator[m.actuatorDof(j)]);
   for (int j = 0; j < m.njoint(); ++j) out.push_back(data.ref.phi[j]);
   double p = 0.0;
-  for (int d : m.joint_dof) p += std::abs(data.qfrc_actuator[d] * data.v[d]);
+  for (int j = 0; j < m.njoint(); ++j) {
+    const int d = m.actuatorDof(j);
+    p += std::abs(data.qfrc_actuator[d] * data.v[d]);
+  }
   out.push_back(p);
   out.push_back(kineticEnergy(m, data));
   out.push_back(potentialEnergy(m, data));

@@ -61,7 +61,7 @@ TEST(Locomotion, DemoSnakeMovesForwardUnderCoulombAndViscous) {
 
 TEST(Locomotion, IsotropicFrictionMovesFarLessThanAnisotropic) {
   constexpr double kSmallAlpha = 0.2;
-  const auto iso = demoSnake(CoulombFriction{0.3, 0.3, 1e-3}, kSmallAlpha);
+  const auto iso = demoSnake(CoulombFriction{0.3, 0.3, 1e-3, /*per_component=*/false}, kSmallAlpha);
   const auto aniso = demoSnake(CoulombFriction{0.01, 0.55, 1e-3}, kSmallAlpha);
   const RunResult ri = runFor(*iso, 6.0);
   const RunResult ra = runFor(*aniso, 6.0);

@@ -14,10 +14,18 @@ struct ViscousFriction {
 };
 
 /// Anisotropic Coulomb friction with a velocity threshold (paper 002 eq 15).
+///
+/// per_component = true is paper 002 eq 15 as written: each axis saturates on
+/// its own, |f_e| <= mu_e N. With equal coefficients that law is not
+/// isotropic (a diagonal slip meets sqrt(2) mu N), so per_component = false
+/// gives the direction-consistent form f_e = -mu_e N v_e / max(|v|, v_c):
+/// with mu_t = mu_n it is isotropic Coulomb friction, |f| <= mu N, opposite
+/// to v; along either axis alone both forms agree.
 struct CoulombFriction {
   double mu_t = 0.01;  ///< tangential coefficient
   double mu_n = 0.55;  ///< normal coefficient
   double v_c = 1e-3;   ///< m/s; below it the force is linear in v (paper 002 eq 15)
+  bool per_component = true;
 };
 
 /// Coulomb friction with a static-to-dynamic transition by displacement

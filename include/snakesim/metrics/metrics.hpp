@@ -55,11 +55,12 @@ class MetricsAccumulator {
   Sample sample(const Data& data) const;
   const System& system_;
   Metrics m_;
+  double t0_ = 0.0;      ///< start of the run (s)
   double t_prev_ = 0.0;
   Sample prev_{};
   double e_abs_ = 0.0, e_net_ = 0.0, tau_sq_int_ = 0.0, slip_int_ = 0.0;
   std::optional<double> period_;
-  double cycle_energy_ = 0.0, cycle_time_ = 0.0;
+  double cycle_energy_ = 0.0, cycle_time_ = 0.0;  ///< energy and time (since t0) at the last whole cycle
   int cycles_ = 0;
 };
 

@@ -64,6 +64,9 @@ struct Model {
   Vec2 gravity = Vec2::Zero();
 
   int njoint() const { return nlink - 1; }
+  /// The dof that the actuator of joint i drives: its rotor (series elastic
+  /// actuator) where it has one, else the joint itself.
+  int actuatorDof(int i) const { return rotor_dof[i] >= 0 ? rotor_dof[i] : joint_dof[i]; }
   double totalMass() const;
   double totalLength() const;
   /// Throws std::invalid_argument naming the first inconsistent field.

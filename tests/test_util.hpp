@@ -37,3 +37,34 @@ inline void randomState(const Model& model, Data& data, std::mt19937& rng) {
 }
 
 }  // namespace snakesim::testutil
+
+// ---- Helpers for the numerical-verification tests (appended) ---------------
+#include <algorithm>
+#include <cmath>
+
+#include "snakesim/integrators/integrator.hpp"
+
+namespace snakesim::testutil {
+
+/// Adds a force F_W (world axes, N) at the CoM of body b, plus a moment n
+/// (N m), to data.f_ext[b] as the wrench wrenchAtOrigin(com, F_body) in body
+/// coordinates. Needs forwardKinematics.
+inline void addComForceWorld(const Model& model, Data& data, int b, const Vec2& F_W, double n = 0.0) {
+  data.f_ext[b] += wrenchAtOrigin(model.com[b], data.X_world[b].rotateInverse(F_W), n);
+}
+
+/// Runs system.forward at the current state, then steps the integrator until
+/// data.time reaches t_end exactly (the last step is cut short). Returns the
+/// number of steps taken.
+inline long integrateTo(const System& system, Data& data, Integrator& integrator, double t_end) {
+  system.forward(data);
+  long steps = 0;
+  const double eps = 1e-12 * std::max(1.0, std::abs(t_end));
+  while (data.time < t_end - eps) {
+    integrator.step(system, data, t_end - data.time);
+    ++steps;
+  }
+  return steps;
+}
+
+}  // namespace snakesim::testutil

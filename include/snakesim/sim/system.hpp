@@ -12,13 +12,16 @@
 #include "snakesim/control/joint_control.hpp"
 #include "snakesim/environment/force_element.hpp"
 #include "snakesim/gaits/gait.hpp"
+#include "snakesim/gaits/pedal_wave.hpp"
 #include "snakesim/model/data.hpp"
 
 namespace snakesim {
 
 /// No gait: joints held at zero by the controller (or free with open loop).
 struct NoGait {};
-using Gait = std::variant<NoGait, SerpenoidGait, SinusoidGait, TorqueWaveGait>;
+using Gait = std::variant<NoGait, SerpenoidGait, SinusoidGait, TorqueWaveGait, PedalWaveGait>;
+
+class SeriesElasticSpring;
 
 class System {
  public:
@@ -32,6 +35,15 @@ class System {
   int na() const { return na_; }
   /// Offset of element k's states in data.act.
   int actOffset(int k) const { return act_offset_[k]; }
+  /// Offset of the controller's states in data.act (after the elements'),
+  /// and their number (kAdaptivePedal: Pi (N-1), then Pi' (N-1)).
+  int controllerActOffset() const { return ctl_offset_; }
+  int controllerNumStates() const { return na_ - ctl_offset_; }
+  /// The series elastic springs among the elements (the controllers' torque
+  /// sensor), or nullptr.
+  const SeriesElasticSpring* seriesElasticSpring() const { return sea_; }
+  /// Nominal spatial frequency Pi_n of joint j for kAdaptivePedal (rad).
+  double nominalSpatialFrequency(int j) const;
 
   /// A Data sized for this system (act included). Allocates: call outside steps.
   Data makeData() const;
@@ -60,6 +72,8 @@ class System {
   JointController controller_;
   std::vector<int> act_offset_;
   int na_ = 0;
+  int ctl_offset_ = 0;
+  const SeriesElasticSpring* sea_ = nullptr;
 };
 
 }  // namespace snakesim

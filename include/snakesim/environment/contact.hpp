@@ -1,0 +1,110 @@
+#pragma once
+/// Spring-damper terrain contact with regularised Coulomb friction (paper 000
+/// eqs 29-30), mapped to body wrenches through the contact point
+/// (STYLE.md sec. 8: a force F at point P of link L is the wrench
+/// (p_LoP x F, F) in L).
+///
+/// Normal law (paper 000 eq 29, sign rederived). The paper writes
+/// f_N = max(k z - d z', 0) with z <= 0 in contact, which as printed can never
+/// push; with the penetration depth delta = -z >= 0 and its rate
+/// delta' = -z' the law is f_N = max(k delta + c delta', 0): the spring
+/// pushes out, the damper resists approach and separation, and the max()
+/// stops it from ever pulling.
+///
+/// Tangential law (paper 000 eq 30, regularised): f_T = -mu f_N sat(v_t / v_reg)
+/// with sat(s) = s for |s| < 1 and sign(s) otherwise (the linear
+/// regularisation of paper 002 eq 15): below the slip speed v_reg friction is
+/// viscous with coefficient mu f_N / v_reg, so a body at rest feels no
+/// chattering sign() and the right-hand side is Lipschitz for the integrator.
+/// It never adds energy: f_T v_t <= 0.
+///
+/// Candidate points are data, not code paths:
+///  - kPoints2N1: paper 000's 2N+1 points (link centres, joints, head and tail
+///    tips), each a disc of radius `radius` (0 = the points themselves).
+///  - kExact: each link is a capsule (its axis segment with radius `radius`).
+///    Against a polygon face the depth is linear along the link, so the
+///    deepest points are the link's ends: both ends get a contact when both
+///    penetrate (one end only would make a link lying flat jump between its
+///    ends). Against a polygon corner the deepest point is the point of the
+///    axis closest to the corner, anywhere along the link: a stair edge under
+///    the middle of a link is felt (the limitation paper 000 names).
+/// Normal = outward normal of the terrain at the closest boundary point: on a
+/// side face of a stair it is horizontal, so the force is horizontal.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "snakesim/environment/force_element.hpp"
+#include "snakesim/environment/terrain.hpp"
+
+namespace snakesim {
+
+struct ContactParams {
+  enum class Mode { kPoints2N1, kExact };
+  double k = 350.0;        ///< N/m, paper 000
+  double c = 15.0;         ///< N s/m, paper 000 ("d")
+  double mu = 0.4;         ///< Coulomb coefficient, paper 000 mu_c
+  double v_reg = 2e-3;     ///< m/s, friction regularisation slip speed (paper 000: sign())
+  double radius = 0.0;     ///< m, link radius (exact mode needs > 0 for corners)
+  Mode mode = Mode::kPoints2N1;
+};
+
+/// One active contact, world coordinates. Filled by findContacts (no default
+/// initialisers, so a ContactSet on the stack costs nothing to make).
+struct ContactPoint {
+  int link;          ///< link index (0 = tail)
+  Vec2 p_W;          ///< contact point on the link surface (m)
+  Vec2 p_L;          ///< the same point in link coordinates (m)
+  Vec2 normal_W;     ///< terrain outward normal
+  double depth;      ///< penetration delta > 0 (m)
+  double depth_rate; ///< delta' (m/s), > 0 approaching
+  Vec2 v_W;          ///< velocity of the link's material point (m/s)
+  double f_n;        ///< normal force >= 0 (N)
+  double f_t;        ///< tangential force along t = (n_y, -n_x) (N)
+  Vec2 F_W;          ///< total force on the link (N)
+};
+
+/// Most contacts one evaluation keeps (further ones are dropped and counted).
+inline constexpr int kMaxContacts = 96;
+/// Contact slots written to the trajectory (contact_<k>_...), k = 0..kContactOutputSlots-1.
+inline constexpr int kContactOutputSlots = 8;
+
+struct ContactSet {
+  std::array<ContactPoint, kMaxContacts> c;
+  int n = 0;
+  int dropped = 0;
+};
+
+/// paper 000 eq 29 (sign rederived): normal force for depth delta, rate delta'.
+double contactNormalForce(double depth, double depth_rate, const ContactParams& p);
+/// paper 000 eq 30 regularised: tangential force for slip v_t and normal force f_n.
+double contactFrictionForce(double v_t, double f_n, const ContactParams& p);
+
+/// Finds every active contact at data's kinematics (needs forwardKinematics)
+/// and evaluates the force laws. Allocates nothing.
+void findContacts(const Model& model, const Data& data, const Terrain& terrain, const ContactParams& p,
+                  ContactSet& out);
+
+class TerrainContact final : public ForceElement {
+ public:
+  /// Throws std::invalid_argument for k < 0, c < 0, mu < 0, v_reg <= 0,
+  /// radius < 0, or exact mode with radius 0.
+  TerrainContact(Terrain terrain, ContactParams params);
+  std::string name() const override { return "terrain_contact"; }
+  void apply(const Model& model, Data& data, int act_offset) const override;
+  /// contact_count, contact_fn_total_N, contact_fx_total_N, contact_fy_total_N,
+  /// then per slot k: contact_<k>_x_m, contact_<k>_y_m, contact_<k>_fx_N,
+  /// contact_<k>_fy_N (zeros for unused slots).
+  void outputColumns(const Model& model, std::vector<std::string>& names) const override;
+  void outputValues(const Model& model, const Data& data, int act_offset, std::vector<double>& out) const override;
+  const Terrain& terrain() const { return terrain_; }
+  const ContactParams& params() const { return params_; }
+  /// Contact elastic energy sum k delta^2 / 2 (J) at data's kinematics.
+  double elasticEnergy(const Model& model, const Data& data) const;
+
+ private:
+  Terrain terrain_;
+  ContactParams params_;
+};
+
+}  // namespace snakesim

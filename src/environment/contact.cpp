@@ -1,0 +1,179 @@
+#include "snakesim/environment/contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace snakesim {
+
+double contactNormalForce(double depth, double depth_rate, const ContactParams& p) {
+  // paper 000 eq 29 with delta = -z: f_N = max(k delta + c delta', 0), never pulls
+  return std::max(p.k * depth + p.c * depth_rate, 0.0);
+}
+
+double contactFrictionForce(double v_t, double f_n, const ContactParams& p) {
+  // paper 000 eq 30, sign() regularised linearly below v_reg
+  const double s = v_t / p.v_reg;
+  const double sat = std::abs(s) < 1.0 ? s : (s > 0.0 ? 1.0 : -1.0);
+  return -p.mu * f_n * sat;
+}
+
+namespace {
+
+// Adds the contact of the link point on the axis at a_W (link coords a_L)
+// against boundary point bp, if it penetrates.
+void addContact(const Model& model, const Data& data, int link, const Vec2& a_W, const BoundaryPoint& bp,
+                const ContactParams& p, ContactSet& out) {
+  const double depth = p.radius - bp.signed_distance;
+  if (!(depth > 0.0)) return;
+  if (out.n >= kMaxContacts) {
+    ++out.dropped;
+    return;
+  }
+  const int b = model.link_body[link];
+  const Transform2& X = data.X_world[b];
+  ContactPoint& c = out.c[out.n++];
+  c.link = link;
+  c.normal_W = bp.normal;
+  c.depth = depth;
+  // the material point of the link surface nearest the terrain
+  c.p_W = a_W - p.radius * bp.normal;
+  c.p_L = X.rotateInverse(c.p_W - X.r);
+  // its velocity: v_o + w x p in link axes, then world axes
+  const Vec3& V = data.V[b];
+  c.v_W = X.rotate(Vec2(V[1] - V[0] * c.p_L.y(), V[2] + V[0] * c.p_L.x()));
+  c.depth_rate = -bp.normal.dot(c.v_W);
+  // paper 000 eqs 29-30 in the terrain's (normal, tangent) frame, then world axes
+  const Vec2 t(bp.normal.y(), -bp.normal.x());
+  c.f_n = contactNormalForce(c.depth, c.depth_rate, p);
+  c.f_t = contactFrictionForce(t.dot(c.v_W), c.f_n, p);
+  c.F_W = c.f_n * bp.normal + c.f_t * t;
+}
+
+bool boxesOverlap(const Vec2& lo1, const Vec2& hi1, const Vec2& lo2, const Vec2& hi2) {
+  return lo1.x() <= hi2.x() && lo2.x() <= hi1.x() && lo1.y() <= hi2.y() && lo2.y() <= hi1.y();
+}
+
+}  // namespace
+
+void findContacts(const Model& model, const Data& data, const Terrain& terrain, const ContactParams& p,
+                  ContactSet& out) {
+  out.n = 0;
+  out.dropped = 0;
+  const int np = static_cast<int>(terrain.polygons().size());
+  const Vec2 pad(p.radius, p.radius);
+  for (int i = 0; i < model.nlink; ++i) {
+    const int b = model.link_body[i];
+    const double L = model.link_length[i];
+    const Transform2& X = data.X_world[b];
+    const Vec2 A = X.r;                                // proximal joint (tail side)
+    const Vec2 B = X.transformPoint(Vec2(L, 0.0));     // distal end
+    const Vec2 lo = A.cwiseMin(B) - pad, hi = A.cwiseMax(B) + pad;
+    for (int k = 0; k < np; ++k) {
+      const TerrainPolygon& P = terrain.polygons()[k];
+      if (!boxesOverlap(lo, hi, P.box_min, P.box_max)) continue;
+      if (p.mode == ContactParams::Mode::kPoints2N1) {
+        // paper 000: link centre and distal joint (head tip for the last link), plus the tail tip
+        const Vec2 mid = 0.5 * (A + B);
+        addContact(model, data, i, mid, terrain.closest(k, mid), p, out);
+        addContact(model, data, i, B, terrain.closest(k, B), p, out);
+        if (i == 0) addContact(model, data, i, A, terrain.closest(k, A), p, out);
+        continue;
+      }
+      // exact: faces are deepest at the link's ends
+      addContact(model, data, i, A, terrain.closest(k, A), p, out);
+      addContact(model, data, i, B, terrain.closest(k, B), p, out);
+      // corners: the axis point nearest each exposed vertex, inside the link
+      const Vec2 AB = B - A;
+      constexpr double kEndExclusion = 1e-9;
+      for (size_t v = 0; v < P.vertices.size(); ++v) {
+        if (!P.vertex_exposed[v]) continue;
+        const Vec2& Vx = P.vertices[v];
+        const double t = (Vx - A).dot(AB) / AB.squaredNorm();
+        if (t <= kEndExclusion || t >= 1.0 - kEndExclusion) continue;
+        const Vec2 C = A + t * AB;
+        if ((C - Vx).squaredNorm() > 4.0 * p.radius * p.radius) continue;
+        const BoundaryPoint bp = terrain.closest(k, C);
+        // a corner contact only where the corner itself is the nearest terrain
+        constexpr double kSameVertex = 1e-9;
+        if ((bp.point - Vx).norm() > kSameVertex) continue;
+        addContact(model, data, i, C, bp, p, out);
+      }
+    }
+  }
+}
+
+TerrainContact::TerrainContact(Terrain terrain, ContactParams params)
+    : terrain_(std::move(terrain)), params_(params) {
+  if (params_.k < 0.0) throw std::invalid_argument(fmt::format("contact: stiffness k must be >= 0, got {}", params_.k));
+  if (params_.c < 0.0) throw std::invalid_argument(fmt::format("contact: damping d must be >= 0, got {}", params_.c));
+  if (params_.mu < 0.0) throw std::invalid_argument(fmt::format("contact: friction mu must be >= 0, got {}", params_.mu));
+  if (!(params_.v_reg > 0.0))
+    throw std::invalid_argument(fmt::format("contact: friction regularisation v_reg must be > 0, got {}", params_.v_reg));
+  if (params_.radius < 0.0) throw std::invalid_argument(fmt::format("contact: radius must be >= 0, got {}", params_.radius));
+  if (params_.mode == ContactParams::Mode::kExact && !(params_.radius > 0.0))
+    throw std::invalid_argument("contact: exact mode needs a link radius > 0");
+}
+
+void TerrainContact::apply(const Model& model, Data& data, int /*act_offset*/) const {
+  ContactSet cs;
+  findContacts(model, data, terrain_, params_, cs);
+  for (int j = 0; j < cs.n; ++j) {
+    const ContactPoint& c = cs.c[j];
+    const int b = model.link_body[c.link];
+    // force at a point as a wrench at the link origin, link axes
+    const Vec2 F_L = data.X_world[b].rotateInverse(c.F_W);
+    data.f_ext[b] += wrenchAtOrigin(c.p_L, F_L);
+  }
+}
+
+void TerrainContact::outputColumns(const Model& /*model*/, std::vector<std::string>& names) const {
+  names.push_back("contact_count");
+  names.push_back("contact_fn_total_N");
+  names.push_back("contact_fx_total_N");
+  names.push_back("contact_fy_total_N");
+  for (int k = 0; k < kContactOutputSlots; ++k) {
+    names.push_back(fmt::format("contact_{}_x_m", k));
+    names.push_back(fmt::format("contact_{}_y_m", k));
+    names.push_back(fmt::format("contact_{}_fx_N", k));
+    names.push_back(fmt::format("contact_{}_fy_N", k));
+  }
+}
+
+void TerrainContact::outputValues(const Model& model, const Data& data, int /*act_offset*/,
+                                  std::vector<double>& out) const {
+  ContactSet cs;
+  findContacts(model, data, terrain_, params_, cs);
+  double fn = 0.0;
+  Vec2 F = Vec2::Zero();
+  for (int j = 0; j < cs.n; ++j) {
+    fn += cs.c[j].f_n;
+    F += cs.c[j].F_W;
+  }
+  out.push_back(cs.n);
+  out.push_back(fn);
+  out.push_back(F.x());
+  out.push_back(F.y());
+  for (int k = 0; k < kContactOutputSlots; ++k) {
+    if (k < cs.n) {
+      out.push_back(cs.c[k].p_W.x());
+      out.push_back(cs.c[k].p_W.y());
+      out.push_back(cs.c[k].F_W.x());
+      out.push_back(cs.c[k].F_W.y());
+    } else {
+      for (int z = 0; z < 4; ++z) out.push_back(0.0);
+    }
+  }
+}
+
+double TerrainContact::elasticEnergy(const Model& model, const Data& data) const {
+  ContactSet cs;
+  findContacts(model, data, terrain_, params_, cs);
+  double E = 0.0;
+  for (int j = 0; j < cs.n; ++j) E += 0.5 * params_.k * cs.c[j].depth * cs.c[j].depth;
+  return E;
+}
+
+}  // namespace snakesim

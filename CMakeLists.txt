@@ -28,6 +28,13 @@ set_target_properties(snakesim_lib PROPERTIES OUTPUT_NAME snakesim)
 target_include_directories(snakesim_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(snakesim_lib PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+# SUNDIALS (Debian libsundials-dev 6.x) for the stiff integrators (src/integrators/sundials.cpp)
+find_path(SUNDIALS_INCLUDE_DIR arkode/arkode_arkstep.h REQUIRED)
+foreach(lib sundials_arkode sundials_cvode sundials_nvecserial)
+  find_library(SNAKESIM_${lib} ${lib} REQUIRED)
+  target_link_libraries(snakesim_lib PUBLIC ${SNAKESIM_${lib}})
+endforeach()
+target_include_directories(snakesim_lib PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_compile_options(snakesim_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 

@@ -1,4 +1,5 @@
 #include "snakesim/integrators/integrator.hpp"
+#include "snakesim/integrators/sundials.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,8 @@ std::string integratorName(IntegratorParams::Type type) {
     case IntegratorParams::Type::kRK4: return "rk4";
     case IntegratorParams::Type::kSemiImplicitEuler: return "semi_implicit_euler";
     case IntegratorParams::Type::kDormandPrince: return "dormand_prince";
+    case IntegratorParams::Type::kTrBdf2: return "trbdf2";
+    case IntegratorParams::Type::kBdf: return "bdf";
   }
   return "unknown";
 }
@@ -185,6 +188,8 @@ std::unique_ptr<Integrator> makeIntegrator(const IntegratorParams& params, const
     case IntegratorParams::Type::kRK4: return std::make_unique<RK4>(params, system);
     case IntegratorParams::Type::kSemiImplicitEuler: return std::make_unique<SemiImplicitEuler>(params);
     case IntegratorParams::Type::kDormandPrince: return std::make_unique<DormandPrince>(params, system);
+    case IntegratorParams::Type::kTrBdf2:
+    case IntegratorParams::Type::kBdf: return makeSundialsIntegrator(params, system);
   }
   throw std::invalid_argument("unknown integrator");
 }

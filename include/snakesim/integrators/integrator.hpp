@@ -11,7 +11,8 @@
 namespace snakesim {
 
 struct IntegratorParams {
-  enum class Type { kRK4, kSemiImplicitEuler, kDormandPrince };
+  /// kTrBdf2, kBdf: SUNDIALS ARKODE TR-BDF2 and CVODE BDF (integrators/sundials.hpp).
+  enum class Type { kRK4, kSemiImplicitEuler, kDormandPrince, kTrBdf2, kBdf };
   Type type = Type::kRK4;
   double dt = 1e-4;      ///< fixed step, or first step of an adaptive method (s)
   double rtol = 1e-6;    ///< adaptive only

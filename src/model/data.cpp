@@ -20,7 +20,7 @@ Data::Data(const Model& model) {
   IA.assign(nb, Mat3::Zero());
   pA.assign(nb, Vec3::Zero());
   U.assign(nb, Vec3::Zero());
-  D = Eigen::VectorXd::Zero(nb);
+  D_inv = Eigen::VectorXd::Zero(nb);
   u = Eigen::VectorXd::Zero(nb);
   f.assign(nb, Vec3::Zero());
   Ic.assign(nb, Mat3::Zero());

@@ -46,7 +46,7 @@ struct Data {
   std::vector<Mat3> IA;              ///< articulated inertias
   std::vector<Vec3> pA;              ///< articulated bias forces
   std::vector<Vec3> U;
-  Eigen::VectorXd D, u;
+  Eigen::VectorXd D_inv, u;         ///< (nbody) ABA: 1 / (S^T IA S) and tau - S^T pA
   std::vector<Vec3> f;               ///< RNEA body forces
   std::vector<Mat3> Ic;              ///< CRBA composite inertias
   /// (nv) hybrid dynamics: 1 where the dof's acceleration is prescribed.

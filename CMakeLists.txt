@@ -36,7 +36,7 @@ foreach(lib sundials_arkode sundials_cvode sundials_nvecserial)
 endforeach()
 target_include_directories(snakesim_lib PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_compile_options(snakesim_lib PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" PRIVATE SNAKESIM_VERSION="${PROJECT_VERSION}")
 
 # The command-line program.
 file(GLOB SNAKESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)

@@ -1,0 +1,240 @@
+#include "snakesim/io/writers.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace snakesim {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+// A number for JSON: non-finite values have no JSON form, so null.
+ojson jnum(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+
+ojson jvec(const Vec2& v) { return ojson::array({jnum(v.x()), jnum(v.y())}); }
+
+// A scalar of the resolved tree as JSON: integers and numbers as numbers,
+// everything else as text (the loader wrote numbers in shortest form).
+ojson scalarJson(const std::string& s) {
+  if (s.empty()) return s;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || !std::isfinite(v) || std::isspace(static_cast<unsigned char>(s[0]))) return s;
+  if (s.find_first_of(".eE") == std::string::npos && std::abs(v) < 9.0e15) return static_cast<long long>(v);
+  return v;
+}
+
+ojson yamlToJson(const YAML::Node& n, bool text_only) {
+  if (!n.IsDefined() || n.IsNull()) return nullptr;
+  if (n.IsScalar()) return text_only ? ojson(n.Scalar()) : scalarJson(n.Scalar());
+  if (n.IsSequence()) {
+    ojson a = ojson::array();
+    for (const auto& e : n) a.push_back(yamlToJson(e, false));
+    return a;
+  }
+  ojson o = ojson::object();
+  for (auto it = n.begin(); it != n.end(); ++it) o[it->first.Scalar()] = yamlToJson(it->second, false);
+  return o;
+}
+
+}  // namespace
+
+std::string snakesimVersion() {
+#ifdef SNAKESIM_VERSION
+  return SNAKESIM_VERSION;
+#else
+  return "0.1.0";
+#endif
+}
+
+void writeFileAtomic(const std::string& path, const std::string& content) {
+  static std::atomic<unsigned long> counter{0};
+  const std::filesystem::path target(path);
+  std::error_code ec;
+  if (target.has_parent_path()) {
+    std::filesystem::create_directories(target.parent_path(), ec);
+    if (ec) throw std::runtime_error(fmt::format("{}: cannot create the folder: {}", path, ec.message()));
+  }
+  // write a temporary file next to the target, flush it to disk, then rename
+  const std::string tmp = fmt::format("{}.tmp.{}.{}", path, static_cast<long>(::getpid()), counter++);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w < 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw std::runtime_error(fmt::format("{}: cannot write: {}", path, why));
+    }
+    done += static_cast<size_t>(w);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(fmt::format("{}: cannot write: {}", path, why));
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(fmt::format("{}: cannot write: {}", path, why));
+  }
+}
+
+std::string formatNumber(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{}", v);
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string q = "\"";
+  for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+void writeTrajectoryCsv(const std::string& path, const Table& table) {
+  const size_t nc = table.columns.size();
+  if (nc == 0 ? !table.values.empty() : table.values.size() % nc != 0)
+    throw std::invalid_argument(fmt::format("{}: table of {} values does not fill rows of {} columns", path,
+                                            table.values.size(), nc));
+  fmt::memory_buffer buf;
+  // header, then one row per sample at full precision
+  for (size_t c = 0; c < nc; ++c) fmt::format_to(std::back_inserter(buf), "{}{}", c ? "," : "", csvField(table.columns[c]));
+  buf.push_back('\n');
+  for (size_t r = 0; r < table.rows(); ++r) {
+    for (size_t c = 0; c < nc; ++c) {
+      if (c) buf.push_back(',');
+      const double v = table.at(r, c);
+      if (std::isfinite(v)) fmt::format_to(std::back_inserter(buf), "{}", v);
+      else fmt::format_to(std::back_inserter(buf), "{}", formatNumber(v));
+    }
+    buf.push_back('\n');
+  }
+  writeFileAtomic(path, fmt::to_string(buf));
+}
+
+ojson metricsJson(const Metrics& m) {
+  ojson j = ojson::object();
+  j["duration_s"] = jnum(m.duration_s);
+  j["average_speed_m_per_s"] = jnum(m.average_speed_m_per_s);
+  j["forward_velocity_m_per_s"] = jnum(m.forward_velocity_m_per_s);
+  j["com_displacement_m"] = jnum(m.com_displacement_m);
+  j["forward_distance_m"] = jnum(m.forward_distance_m);
+  j["com_start_m"] = jvec(m.com_start_m);
+  j["com_end_m"] = jvec(m.com_end_m);
+  j["forward_direction"] = jvec(m.forward_direction);
+  j["energy_abs_J"] = jnum(m.energy_abs_J);
+  j["energy_net_J"] = jnum(m.energy_net_J);
+  j["average_power_W"] = jnum(m.average_power_W);
+  j["average_power_cycles_W"] = m.average_power_cycles_W ? jnum(*m.average_power_cycles_W) : ojson(nullptr);
+  j["gait_cycles"] = m.gait_cycles;
+  j["energy_per_distance_J_per_m"] = jnum(m.energy_per_distance_J_per_m);
+  j["cost_of_transport"] = jnum(m.cost_of_transport);
+  j["mean_square_torque_N2m2"] = jnum(m.mean_square_torque_N2m2);
+  j["mean_normal_slip_m_per_s"] = jnum(m.mean_normal_slip_m_per_s);
+  j["normal_slip_distance_m"] = jnum(m.normal_slip_distance_m);
+  j["locomotive_efficiency"] = jnum(m.locomotive_efficiency);
+  return j;
+}
+
+std::vector<std::pair<std::string, double>> numericMetrics(const Metrics& m) {
+  return {{"duration_s", m.duration_s},
+          {"average_speed_m_per_s", m.average_speed_m_per_s},
+          {"forward_velocity_m_per_s", m.forward_velocity_m_per_s},
+          {"com_displacement_m", m.com_displacement_m},
+          {"forward_distance_m", m.forward_distance_m},
+          {"energy_abs_J", m.energy_abs_J},
+          {"energy_net_J", m.energy_net_J},
+          {"average_power_W", m.average_power_W},
+          {"average_power_cycles_W", m.average_power_cycles_W.value_or(std::nan(""))},
+          {"gait_cycles", static_cast<double>(m.gait_cycles)},
+          {"energy_per_distance_J_per_m", m.energy_per_distance_J_per_m},
+          {"cost_of_transport", m.cost_of_transport},
+          {"mean_square_torque_N2m2", m.mean_square_torque_N2m2},
+          {"mean_normal_slip_m_per_s", m.mean_normal_slip_m_per_s},
+          {"normal_slip_distance_m", m.normal_slip_distance_m},
+          {"locomotive_efficiency", m.locomotive_efficiency}};
+}
+
+ojson scenarioJson(const Scenario& scenario) {
+  ojson j = ojson::object();
+  const YAML::Node& r = scenario.resolved;
+  if (!r.IsDefined() || !r.IsMap()) return j;
+  // name and description are text even when they look like numbers
+  for (auto it = r.begin(); it != r.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    j[key] = yamlToJson(it->second, key == "name" || key == "description");
+  }
+  return j;
+}
+
+ojson summaryJson(const Scenario& scenario, const System& system, const RunResult& result) {
+  const Model& model = system.model();
+  ojson j = ojson::object();
+  j["snakesim_version"] = snakesimVersion();
+  j["scenario_name"] = scenario.name;
+  j["scenario_file"] = scenario.file;
+  j["completed"] = result.completed;
+  j["failure"] = result.failure;
+  j["failure_time_s"] = result.completed ? ojson(nullptr) : jnum(result.failure_time);
+  j["metrics"] = metricsJson(result.metrics);
+  // the model as built: what a plot needs to draw the links
+  ojson lengths = ojson::array(), masses = ojson::array(), inertias = ojson::array(), coms = ojson::array();
+  double link_mass = 0.0;
+  for (int i = 0; i < model.nlink; ++i) {
+    const int b = model.link_body[i];
+    lengths.push_back(model.link_length[i]);
+    masses.push_back(model.mass[b]);
+    inertias.push_back(model.inertia_com[b]);
+    coms.push_back(model.com[b].x());
+    link_mass += model.mass[b];
+  }
+  j["model"] = {{"plane", model.plane == Plane::kVertical ? "vertical" : "horizontal"},
+                {"links", model.nlink},
+                {"link_length_m", lengths},
+                {"link_mass_kg", masses},
+                {"link_inertia_kg_m2", inertias},
+                {"com_offset_m", coms},
+                {"total_mass_kg", link_mass},
+                {"total_length_m", model.totalLength()},
+                {"gravity_m_per_s2", model.g}};
+  j["terrain"] = terrainJson(scenario.terrain);  // issue 3: polygons for the report
+  ojson integ = {{"method", integratorName(scenario.integrator.type)},
+                 {"dt_s", scenario.integrator.dt},
+                 {"steps", result.steps},
+                 {"evaluations", result.evaluations},
+                 {"rejected", result.rejected}};
+  if (scenario.integrator.type == IntegratorParams::Type::kDormandPrince) {
+    integ["rtol"] = scenario.integrator.rtol;
+    integ["atol"] = scenario.integrator.atol;
+  }
+  j["integrator"] = integ;
+  j["trajectory_rows"] = result.trajectory.rows();
+  j["wall_time_s"] = jnum(result.wall_time_s);
+  j["scenario"] = scenarioJson(scenario);
+  j["scenario_yaml"] = resolvedYaml(scenario);
+  return j;
+}
+
+void writeSummaryJson(const std::string& path, const Scenario& scenario, const System& system,
+                      const RunResult& result) {
+  writeFileAtomic(path, summaryJson(scenario, system, result).dump(2) + "\n");
+}
+
+}  // namespace snakesim

@@ -118,6 +118,9 @@ RunResult simulate(const System& system, Data& data, const IntegratorParams& int
       break;
     }
     ++result.steps;
+    // a step that lands within round-off of an output time or the end takes its exact value
+    if (std::abs(data.time - t_end) <= eps) data.time = t_end;
+    else if (out_dt > 0.0 && std::abs(data.time - (t0 + k_out * out_dt)) <= eps) data.time = t0 + k_out * out_dt;
     bad = firstBadQuantity(system, data);
     if (!bad.empty()) break;
     metrics.update(data);

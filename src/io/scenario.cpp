@@ -525,8 +525,8 @@ Scenario readScenario(YAML::Node root, const std::string& file, const std::vecto
   // ground friction on a vertical plane needs terrain contact
   if (sc.robot.plane == Plane::kVertical && sc.ground.enabled) {
     const std::string what =
-        fmt::format("ground friction '{}' acts on a horizontal plane only; a vertical plane needs terrain contact, "
-                    "which this version does not model: set environment.ground.model: none or robot.plane: "
+        fmt::format("ground friction '{}' acts on a horizontal plane only; on a vertical plane the ground is "
+                    "terrain contact (environment.terrain): set environment.ground.model: none or robot.plane: "
                     "horizontal", model);
     if (ground.has("model")) ground.fail("model", what);
     reader.fail("robot.plane", plane_mark, what);

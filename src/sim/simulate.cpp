@@ -15,8 +15,7 @@ int Table::column(const std::string& name) const {
   return -1;
 }
 
-std::vector<std::string> trajectoryColumns(const System& system) {
-  const int nj = system.model().njoint();
+std::vector<std::string> standardTrajectoryColumns(int nj) {
   std::vector<std::string> c = {"time_s",   "base_x_m",       "base_y_m",       "base_heading_rad",
                                 "com_x_m",  "com_y_m",        "com_vx_m_per_s", "com_vy_m_per_s",
                                 "forward_velocity_m_per_s"};
@@ -27,6 +26,11 @@ std::vector<std::string> trajectoryColumns(const System& system) {
   c.push_back("power_abs_W");
   c.push_back("kinetic_energy_J");
   c.push_back("potential_energy_J");
+  return c;
+}
+
+std::vector<std::string> trajectoryColumns(const System& system) {
+  std::vector<std::string> c = standardTrajectoryColumns(system.model().njoint());
   // columns the force elements report (contact, springs, fluid, ...)
   for (const auto& e : system.elements()) e->outputColumns(system.model(), c);
   return c;

@@ -41,6 +41,9 @@ struct RunResult {
 /// Columns of the trajectory: time; base pose x, y, heading; CoM x, y, vx, vy;
 /// phi_i, phi_dot_i, tau_i per joint; phi_ref_i; kinetic and potential energy.
 std::vector<std::string> trajectoryColumns(const System& system);
+/// The columns every model writes (docs/output_formats.md) for njoint joints,
+/// before any force element's own columns.
+std::vector<std::string> standardTrajectoryColumns(int njoint);
 
 /// Simulates from `data` (initial state set by the caller). progress, if set,
 /// is called now and then with the fraction done. Divergence (NaN/Inf in the

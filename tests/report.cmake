@@ -31,6 +31,9 @@ snakesim_report_test(report_ground run_report_test.mjs 600
 snakesim_report_test(report_vertical run_report_test.mjs 600
   --name vertical -- run ${SNAKESIM_REPORT_DEMO} --set run.duration=1.5 --set robot.plane=vertical
   "--set=environment.ground={model: none}" --report)
+# A vertical-plane run on terrain (paper 000's stair, contact forces, spring torques).
+snakesim_report_test(report_stair run_report_test.mjs 600
+  --name stair -- run experiments/paper000_stair.yaml --set run.duration=4 --report)
 # A run that diverges says so on top and shows what it computed: joint gains
 # past RK4's stability limit at dt = 1e-4 s (sqrt(kp) dt > 2.78) blow up within
 # 0.1 s. Should the scenario stop diverging, the test marks a copy of the

@@ -9,6 +9,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 APT_PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev libmujoco-dev nlohmann-json3-dev chromium libsundials-dev
+  ca-certificates
 )
 
 missing=()

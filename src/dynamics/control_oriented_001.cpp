@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "snakesim/integrators/dormand_prince.hpp"
 #include "snakesim/integrators/sundials.hpp"
 
 namespace snakesim {
@@ -205,64 +206,21 @@ class EulerStepper final : public Stepper {
   Eigen::VectorXd k_;
 };
 
-// Dormand-Prince 5(4), the same tableau and step control as the System's
-// (integrators/integrator.cpp).
+// Dormand-Prince 5(4), the System's stepper (integrators/dormand_prince.hpp).
 class DopriStepper final : public Stepper {
  public:
-  DopriStepper(ClosedLoop& f, const IntegratorParams& p, int n) : f_(f), p_(p), h_(p.dt), xs_(n), err_(n) {
-    for (auto& k : k_) k = Eigen::VectorXd::Zero(n);
-    if (!(p.rtol > 0.0) || !(p.atol > 0.0)) throw std::invalid_argument("dormand_prince needs rtol > 0 and atol > 0");
-  }
+  DopriStepper(ClosedLoop& f, const IntegratorParams& p, int n) : f_(f), dp_(p, n), k0_(n) {}
   double step(double& t, Eigen::VectorXd& x, double dt_max) override {
-    static constexpr double c[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
-    static constexpr double a[7][6] = {
-        {},
-        {1.0 / 5},
-        {3.0 / 40, 9.0 / 40},
-        {44.0 / 45, -56.0 / 15, 32.0 / 9},
-        {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
-        {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
-        {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
-    static constexpr double e[7] = {71.0 / 57600, 0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
-                                    22.0 / 525, -1.0 / 40};
-    f_(t, x, k_[0]);
-    for (;;) {
-      const double h = std::min(h_, dt_max);
-      if (h < p_.dt_min) throw std::runtime_error("dormand_prince: step size fell below dt_min");
-      for (int s = 1; s < 7; ++s) {
-        xs_ = x;
-        for (int j = 0; j < s; ++j)
-          if (a[s][j] != 0.0) xs_ += h * a[s][j] * k_[j];
-        f_(t + c[s] * h, xs_, k_[s]);
-      }
-      err_.setZero();
-      for (int s = 0; s < 7; ++s)
-        if (e[s] != 0.0) err_ += h * e[s] * k_[s];
-      double sum = 0.0;
-      for (int i = 0; i < err_.size(); ++i) {
-        const double sc = p_.atol + p_.rtol * std::max(std::abs(x[i]), std::abs(xs_[i]));
-        sum += (err_[i] / sc) * (err_[i] / sc);
-      }
-      const double err = std::sqrt(sum / static_cast<double>(err_.size()));
-      const double factor = err > 0.0 ? std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0) : 5.0;
-      if (err <= 1.0 && std::isfinite(err)) {
-        x = xs_;
-        t += h;
-        if (h >= h_ || factor < 1.0) h_ = h * factor;
-        if (p_.dt_max > 0.0) h_ = std::min(h_, p_.dt_max);
-        return h;
-      }
-      ++rejected;
-      h_ = h * (std::isfinite(err) ? std::max(0.2, factor) : 0.2);
-    }
+    f_(t, x, k0_);
+    const double h = dp_.step(f_, t, x, k0_, dt_max);
+    rejected = dp_.rejected();
+    return h;
   }
 
  private:
   ClosedLoop& f_;
-  IntegratorParams p_;
-  double h_;
-  Eigen::VectorXd xs_, err_;
-  Eigen::VectorXd k_[7];
+  DormandPrinceStepper dp_;
+  Eigen::VectorXd k0_;
 };
 
 class SundialsStepper final : public Stepper {

@@ -1,4 +1,6 @@
 #include "snakesim/integrators/integrator.hpp"
+
+#include "snakesim/integrators/dormand_prince.hpp"
 #include "snakesim/integrators/sundials.hpp"
 
 #include <algorithm>
@@ -107,77 +109,34 @@ class SemiImplicitEuler final : public Integrator {
   double dt_;
 };
 
-// Dormand-Prince 5(4) with the FSAL property and standard step control
-// (Hairer, Norsett, Wanner, Solving ODEs I, sec. II.4 and II.5).
+// Dormand-Prince 5(4) on the packed state; the stages run System::forward.
 class DormandPrince final : public Integrator {
  public:
   DormandPrince(const IntegratorParams& p, const System& s)
-      : p_(p), h_(p.dt), sv_{s.model().nv, s.na()}, x0_(sv_.size()), xs_(sv_.size()), x5_(sv_.size()),
-        err_(sv_.size()) {
-    for (auto& k : k_) k = Eigen::VectorXd::Zero(sv_.size());
-    if (!(p.rtol > 0.0) || !(p.atol > 0.0)) throw std::invalid_argument("dormand_prince needs rtol > 0 and atol > 0");
-  }
+      : sv_{s.model().nv, s.na()}, dp_(p, sv_.size()), x_(sv_.size()), k0_(sv_.size()) {}
 
   double step(const System& system, Data& data, double dt_max) override {
-    static constexpr double c[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
-    static constexpr double a[7][6] = {
-        {},
-        {1.0 / 5},
-        {3.0 / 40, 9.0 / 40},
-        {44.0 / 45, -56.0 / 15, 32.0 / 9},
-        {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729},
-        {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656},
-        {35.0 / 384, 0.0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
-    // error coefficients: 5th-order b minus embedded 4th-order b*
-    static constexpr double e[7] = {71.0 / 57600, 0.0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200,
-                                    22.0 / 525, -1.0 / 40};
-    const double t0 = data.time;
-    sv_.get(data, x0_);
-    sv_.rate(data, k_[0]);  // FSAL: the rate at the current state
-    for (;;) {
-      const double h = std::min(h_, dt_max);
-      if (h < p_.dt_min) throw std::runtime_error("dormand_prince: step size fell below dt_min");
-      for (int s = 1; s < 7; ++s) {
-        xs_ = x0_;
-        for (int j = 0; j < s; ++j)
-          if (a[s][j] != 0.0) xs_ += h * a[s][j] * k_[j];
-        sv_.set(data, xs_);
-        data.time = t0 + c[s] * h;
-        system.forward(data);
-        ++evaluations_;
-        sv_.rate(data, k_[s]);
-      }
-      // stage 7 is at the 5th-order solution x5 (FSAL)
-      x5_ = xs_;
-      err_.setZero();
-      for (int s = 0; s < 7; ++s)
-        if (e[s] != 0.0) err_ += h * e[s] * k_[s];
-      // RMS of the error scaled by atol + rtol |x|
-      double sum = 0.0;
-      for (int i = 0; i < err_.size(); ++i) {
-        const double sc = p_.atol + p_.rtol * std::max(std::abs(x0_[i]), std::abs(x5_[i]));
-        sum += (err_[i] / sc) * (err_[i] / sc);
-      }
-      const double err = std::sqrt(sum / std::max<Eigen::Index>(1, err_.size()));
-      const double factor = err > 0.0 ? std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0) : 5.0;
-      if (err <= 1.0 && std::isfinite(err)) {
-        // accept: data already holds x5 and its outputs (the last stage)
-        data.time = t0 + h;
-        if (h >= h_ || factor < 1.0) h_ = h * factor;  // a step cut short by dt_max keeps h_
-        if (p_.dt_max > 0.0) h_ = std::min(h_, p_.dt_max);
-        return h;
-      }
-      ++rejected_;
-      h_ = h * (std::isfinite(err) ? std::max(0.2, factor) : 0.2);
-    }
+    double t = data.time;
+    sv_.get(data, x_);
+    sv_.rate(data, k0_);  // FSAL: the rate at the current state
+    auto rhs = [&](double ts, const Eigen::VectorXd& xs, Eigen::VectorXd& k) {
+      sv_.set(data, xs);
+      data.time = ts;
+      system.forward(data);
+      ++evaluations_;
+      sv_.rate(data, k);
+    };
+    // data is left at the last stage, which is the new state and its outputs
+    const double h = dp_.step(rhs, t, x_, k0_, dt_max);
+    data.time = t;
+    rejected_ = dp_.rejected();
+    return h;
   }
 
  private:
-  IntegratorParams p_;
-  double h_;
   StateVector sv_;
-  Eigen::VectorXd x0_, xs_, x5_, err_;
-  Eigen::VectorXd k_[7];
+  DormandPrinceStepper dp_;
+  Eigen::VectorXd x_, k0_;
 };
 
 }  // namespace

@@ -6,45 +6,17 @@
 
 #include <fmt/format.h>
 
+#include "map_reader.hpp"
+
 namespace snakesim {
 
 namespace {
 
 // A small typed reader over one map node (the keys of this file only).
-class MapReader {
+class MapReader : public io_detail::MapReaderBase {
  public:
   MapReader(const YAML::Node& node, std::string path, YAML::Node out, const ScenarioFail& fail)
-      : node_(node), path_(std::move(path)), out_(out), fail_(fail) {
-    if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) fail_(path_, node_.Mark(), "expected a map of keys");
-  }
-  std::string sub(const std::string& key) const { return path_ + "." + key; }
-  YAML::Node get(const std::string& key) const {
-    if (!node_.IsDefined() || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node& c = node_;
-    return c[key];
-  }
-  YAML::Mark markOf(const std::string& key) const {
-    if (node_.IsDefined() && node_.IsMap())
-      for (auto it = node_.begin(); it != node_.end(); ++it)
-        if (it->first.IsScalar() && it->first.Scalar() == key) return it->first.Mark();
-    return node_.IsDefined() ? node_.Mark() : YAML::Mark::null_mark();
-  }
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    fail_(sub(key), markOf(key), what);
-    throw std::logic_error("ScenarioFail returned");
-  }
-  void allowOnly(const std::vector<std::string>& keys, const std::string& context) const {
-    if (!node_.IsDefined() || !node_.IsMap()) return;
-    for (auto it = node_.begin(); it != node_.end(); ++it) {
-      const std::string k = it->first.Scalar();
-      if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
-        std::string list;
-        for (const auto& s : keys) list += (list.empty() ? "" : ", ") + s;
-        fail_(sub(k), it->first.Mark(), fmt::format("unknown key{}; expected one of: {}", context, list));
-      }
-    }
-  }
-  bool has(const std::string& key) const { return get(key).IsDefined(); }
+      : MapReaderBase(node, std::move(path), fail), out_(out) {}
   static bool toDouble(const YAML::Node& n, double& v) {
     if (!n.IsScalar()) return false;
     try {
@@ -111,10 +83,7 @@ class MapReader {
   YAML::Node out() { return out_; }
 
  private:
-  YAML::Node node_;
-  std::string path_;
   YAML::Node out_;
-  const ScenarioFail& fail_;
 };
 
 }  // namespace

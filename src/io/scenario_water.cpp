@@ -7,47 +7,16 @@
 #include <fmt/format.h>
 
 #include "snakesim/io/scenario.hpp"
+#include "map_reader.hpp"
 
 namespace snakesim {
 
 namespace {
 
 // A typed reader over one map node of this file's keys.
-class WaterReader {
+class WaterReader : public io_detail::MapReaderBase {
  public:
-  WaterReader(const YAML::Node& node, std::string path, const ScenarioFail& fail)
-      : node_(node), path_(std::move(path)), fail_(fail) {
-    if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) fail_(path_, node_.Mark(), "expected a map of keys");
-  }
-  std::string sub(const std::string& key) const { return path_ + "." + key; }
-  YAML::Node get(const std::string& key) const {
-    if (!node_.IsDefined() || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node& c = node_;
-    return c[key];
-  }
-  bool has(const std::string& key) const { return get(key).IsDefined(); }
-  YAML::Mark markOf(const std::string& key) const {
-    if (node_.IsDefined() && node_.IsMap())
-      for (auto it = node_.begin(); it != node_.end(); ++it)
-        if (it->first.IsScalar() && it->first.Scalar() == key) return it->first.Mark();
-    return node_.IsDefined() ? node_.Mark() : YAML::Mark::null_mark();
-  }
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    fail_(sub(key), markOf(key), what);
-    throw std::logic_error("ScenarioFail returned");
-  }
-  void allowOnly(const std::vector<std::string>& keys, const std::string& context) const {
-    if (!node_.IsDefined() || !node_.IsMap()) return;
-    for (auto it = node_.begin(); it != node_.end(); ++it) {
-      const std::string k = it->first.Scalar();
-      if (std::find(keys.begin(), keys.end(), k) == keys.end()) {
-        std::string list;
-        for (const auto& s : keys) list += (list.empty() ? "" : ", ") + s;
-        fail_(sub(k), it->first.Mark(), fmt::format("unknown key{}; expected one of: {}", context, list));
-        throw std::logic_error("ScenarioFail returned");
-      }
-    }
-  }
+  using MapReaderBase::MapReaderBase;
   // a finite number, > 0 (positive) or >= 0
   double number(const std::string& key, double def, bool positive, const char* unit) const {
     const YAML::Node n = get(key);
@@ -92,12 +61,6 @@ class WaterReader {
     }
     return v;
   }
-  const YAML::Node& node() const { return node_; }
-
- private:
-  YAML::Node node_;
-  std::string path_;
-  const ScenarioFail& fail_;
 };
 
 // The one value of a "one for all" list, or fail.

@@ -10,6 +10,13 @@ APT_PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
   libgtest-dev libbenchmark-dev libmujoco-dev nlohmann-json3-dev chromium libsundials-dev
   ca-certificates
+  # studies: NLopt optimisers, MPI across machines
+  libnlopt-cxx-dev libopenmpi-dev openmpi-bin
+  # fuzzing and sanitizers (libFuzzer, ASan/UBSan runtimes)
+  clang-14 libclang-rt-14-dev
+  # Python module and its tests and examples (Debian's /usr/bin/python3)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  ccache
 )
 
 missing=()

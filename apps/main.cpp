@@ -16,8 +16,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "snakesim/io/scenario.hpp"
+#include "snakesim/scenario/scenario.hpp"
 #include "snakesim/io/writers.hpp"
+#include "snakesim/sim/run_scenario.hpp"
 #include "snakesim/studies/sweep.hpp"
 
 #if __has_include("snakesim/io/report.hpp")
@@ -176,6 +177,10 @@ int main(int argc, char** argv) {
   validate->add_option("scenario", file, "scenario file (YAML)")->required();
   add_sets(validate);
 
+  bool markdown = false;
+  CLI::App* keys = app.add_subcommand("keys", "list every scenario key from the schema (type, unit, default, meaning, source)");
+  keys->add_flag("--markdown", markdown, "as the Markdown tables of docs/scenario_format.md");
+
   std::string report_dir;
   CLI::App* report_cmd = app.add_subcommand("report", "write DIR/report.html for a run or sweep folder");
   report_cmd->add_option("dir", report_dir, "a run or sweep output folder")->required();
@@ -192,6 +197,10 @@ int main(int argc, char** argv) {
     if (run->parsed()) return cmdRun(file, sets, out, with_report);
     if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report);
     if (validate->parsed()) return cmdValidate(file, sets);
+    if (keys->parsed()) {
+      fmt::print("{}", scenarioKeysText(markdown));
+      return kExitOk;
+    }
     if (report_cmd->parsed()) {
       report(report_dir);
       return kExitOk;

@@ -30,7 +30,7 @@
 #include "snakesim/dynamics/rnea.hpp"
 #include "snakesim/environment/ground.hpp"
 #include "snakesim/integrators/integrator.hpp"
-#include "snakesim/sim/system.hpp"
+#include "snakesim/system/system.hpp"
 
 namespace snakesim::bench {
 namespace {
@@ -52,8 +52,7 @@ std::unique_ptr<System> demoSystem(int links) {
   p.mass = {0.1};
   std::vector<std::unique_ptr<ForceElement>> env;
   env.push_back(std::make_unique<GroundFriction>(CoulombFriction{0.01, 0.55, 1e-3}));
-  JointController c;
-  c.type = JointController::Type::kComputedTorque;
+  ComputedTorqueControl c;
   return std::make_unique<System>(buildSnake(p), std::move(env), SerpenoidGait{}, c);
 }
 

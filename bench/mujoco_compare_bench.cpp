@@ -27,7 +27,7 @@
 #include "snakesim/dynamics/kinematics.hpp"
 #include "snakesim/environment/ground.hpp"
 #include "snakesim/integrators/integrator.hpp"
-#include "snakesim/sim/system.hpp"
+#include "snakesim/system/system.hpp"
 
 namespace snakesim::bench {
 namespace {
@@ -67,8 +67,7 @@ Model comparedModel(int links) {
 std::unique_ptr<System> snakesimSystem(int links) {
   std::vector<std::unique_ptr<ForceElement>> env;
   env.push_back(std::make_unique<GroundFriction>(CoulombFriction{kMuT, kMuN, kVc}));
-  JointController c;
-  c.type = JointController::Type::kPdTorque;
+  PdTorqueControl c;
   c.kp = kKp;
   c.kd = kKd;
   return std::make_unique<System>(comparedModel(links), std::move(env), comparedGait(), c);

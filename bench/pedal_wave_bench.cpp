@@ -14,6 +14,7 @@
 #include <benchmark/benchmark.h>
 
 #include "snakesim/actuators/series_elastic.hpp"
+#include "snakesim/control/adaptive_gait.hpp"
 #include "snakesim/environment/contact.hpp"
 #include "snakesim/sim/simulate.hpp"
 
@@ -38,10 +39,9 @@ std::unique_ptr<System> stairRobot(ContactParams::Mode mode) {
   el.push_back(std::make_unique<SeriesElasticSpring>(std::vector<double>{sp.stiffness}));
   PedalWaveGait g;
   g.eta = -2.0 * std::numbers::pi / 5.0;
-  JointController c;
-  c.type = JointController::Type::kAdaptivePedal;
-  c.kp = 30.0;
-  c.kd = 15.0;
+  AdaptivePedalControl c;
+  c.motor.kp = 30.0;
+  c.motor.kd = 15.0;
   c.adaptive.k_c = 10.1;
   return std::make_unique<System>(std::move(m), std::move(el), g, c);
 }

@@ -100,7 +100,7 @@ std::unique_ptr<System> swimmer(int n) {
   hp.coefficients = {paperCoefficients()};
   std::vector<std::unique_ptr<ForceElement>> env;
   env.push_back(std::make_unique<Hydrodynamics>(hp));
-  JointController ctl;  // computed torque, k_p = 20, k_d = 5
+  ComputedTorqueControl ctl;  // k_p = 20, k_d = 5
   return std::make_unique<System>(buildSnake(paperSnake(n)), std::move(env), paperGait(), ctl);
 }
 
@@ -227,7 +227,7 @@ void compareIntegrators() {
       env.push_back(std::make_unique<Hydrodynamics>(hp));
       SinusoidGait g = paperGait();
       g.scaling = scaling;
-      const System sys(buildSnake(paperSnake(n)), std::move(env), g, JointController{});
+      const System sys(buildSnake(paperSnake(n)), std::move(env), g, ComputedTorqueControl{});
       const RunResult ref = swim30(sys, integrator(T::kDormandPrince, 1e-11, 1e-4));
       struct Case { T type; double tol, dt; const char* setting; };
       const Case cases[] = {{T::kRK4, 0, 1e-3, "dt 1e-3"},         {T::kRK4, 0, 1e-4, "dt 1e-4"},

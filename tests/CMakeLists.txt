@@ -1,13 +1,21 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Reference formulations of the papers (Drake's multibody/benchmarks): test
+# oracles, not part of the library.
+file(GLOB SNAKESIM_ORACLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/oracles/*.cpp)
+list(FILTER SNAKESIM_ORACLE_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+add_library(snakesim_oracles STATIC ${SNAKESIM_ORACLE_SOURCES})
+target_include_directories(snakesim_oracles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(snakesim_oracles PUBLIC snakesim::snakesim)
+
 # One test executable per test file under tests/<folder>/, registered by name.
 file(GLOB_RECURSE SNAKESIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${SNAKESIM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE snakesim::snakesim GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE snakesim_oracles snakesim::snakesim GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SNAKESIM_BINARY="$<TARGET_FILE:snakesim>"
     SNAKESIM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -56,7 +56,7 @@ inline void addComForceWorld(const Model& model, Data& data, int b, const Vec2& 
 /// Runs system.forward at the current state, then steps the integrator until
 /// data.time reaches t_end exactly (the last step is cut short). Returns the
 /// number of steps taken.
-inline long integrateTo(const System& system, Data& data, Integrator& integrator, double t_end) {
+inline long integrateTo(const OdeSystem& system, Data& data, Integrator& integrator, double t_end) {
   system.forward(data);
   long steps = 0;
   const double eps = 1e-12 * std::max(1.0, std::abs(t_end));

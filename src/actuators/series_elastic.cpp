@@ -79,4 +79,14 @@ double SeriesElasticSpring::potentialEnergy(const Model& model, const Data& data
   return V;
 }
 
+void describe(Archive& a, SeriesElasticParams& p) {
+  a.number("rotor_mass", p.rotor_mass, Bound::kNonNegative, {"kg", "rotor mass at the joint (paper 000: 0.02)", "paper 000 eq 17"});
+  a.number("rotor_inertia", p.rotor_inertia, Bound::kNonNegative,
+           {"kg m^2", "rotor inertia about its axis (paper 000 leaves it out; see experiments/)", "paper 000 eq 17"});
+  a.number("gear", p.gear, Bound::kPositive, {"", "gear ratio n (paper 000: 255)", "paper 000 eq 17"});
+  a.number("stiffness", p.stiffness, Bound::kPositive,
+           {"N m/rad", "spring stiffness K (paper 000 leaves it out; see experiments/)", "paper 000 eq 21"});
+  a.number("damping", p.damping, Bound::kNonNegative, {"N m s/rad", "spring damping (paper 000: none)", ""});
+}
+
 }  // namespace snakesim

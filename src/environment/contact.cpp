@@ -176,4 +176,68 @@ double TerrainContact::elasticEnergy(const Model& model, const Data& data) const
   return E;
 }
 
+void describe(Archive& a, ContactParams& p) {
+  a.number("k", p.k, Bound::kNonNegative, {"N/m", "contact stiffness (paper 000: 350)", "paper 000 eq 29"});
+  a.number("d", p.c, Bound::kNonNegative, {"N s/m", "contact damping (paper 000: 15)", "paper 000 eq 29"});
+  a.number("mu", p.mu, Bound::kNonNegative, {"", "Coulomb coefficient mu_c (paper 000: 0.4)", "paper 000 eq 30"});
+  a.number("v_reg", p.v_reg, Bound::kPositive,
+           {"m/s", "slip speed below which friction is viscous (regularised sign; paper 000: sign())", "paper 000 eq 30"});
+  enumeration(a, "mode", p.mode,
+              {{"points_2n1", ContactParams::Mode::kPoints2N1}, {"exact", ContactParams::Mode::kExact}},
+              {"", "points_2n1: paper 000's 2N+1 candidate points; exact: each link a capsule", "paper 000 sec. 2.3"});
+  if (p.mode == ContactParams::Mode::kExact && p.radius == 0.0) p.radius = 0.01;
+  a.number("radius", p.radius, Bound::kNonNegative,
+           {"m", "link radius (exact mode: > 0, default 0.01; points: disc radius, default 0)", ""});
+  if (p.mode == ContactParams::Mode::kExact && !(p.radius > 0.0))
+    a.fail("radius", "exact contact models each link as a capsule: radius must be > 0 m");
+}
+
+void describe(Archive& a, TerrainSpec& t) {
+  std::string ground = t.flat_ground ? "flat" : "none";
+  a.choice("ground", ground, {"flat", "none"}, {"", "flat: the surface y = ground_height; none: no ground", ""});
+  t.flat_ground = ground == "flat";
+  a.number("ground_height", t.ground_height, Bound::kAny, {"m", "height of the flat ground", ""});
+  bool has_stair = t.stair.has_value(), has_step = t.step.has_value();
+  TerrainSpec::Stair stair = t.stair.value_or(TerrainSpec::Stair{});
+  TerrainSpec::Step step = t.step.value_or(TerrainSpec::Step{});
+  a.section("stair", [&](Archive& s) {
+    s.number("x0", stair.x0, Bound::kAny, {"m", "front face of the block", "paper 000 Fig. 10"});
+    s.number("height", stair.height, Bound::kPositive, {"m", "block height (paper 000: 0.06)", "paper 000 Fig. 10"});
+    s.number("width", stair.width, Bound::kPositive, {"m", "block width (paper 000: 0.11)", "paper 000 Fig. 10"});
+  }, {"", "a stair-type block on the ground (paper 000)", ""}, &has_stair);
+  a.section("step", [&](Archive& s) {
+    s.number("x0", step.x0, Bound::kAny, {"m", "where the ground steps up", ""});
+    s.number("height", step.height, Bound::kPositive, {"m", "step height", ""});
+  }, {"", "a step up: the ground at height from x0 on", ""}, &has_step);
+  t.stair = has_stair ? std::optional<TerrainSpec::Stair>(stair) : std::nullopt;
+  t.step = has_step ? std::optional<TerrainSpec::Step>(step) : std::nullopt;
+  a.polygons("polygons", t.polygons, {"m", "closed polygons [[x, y], ...] (the last vertex repeats the first)", ""});
+  a.section("contact", [&](Archive& c) { describe(c, t.contact); },
+            {"", "spring-damper contact with regularised Coulomb friction", "paper 000 eqs 29-30"});
+  // the whole terrain must be valid polygons
+  try {
+    Terrain check(terrainPolygons(t));
+  } catch (const std::invalid_argument& e) {
+    a.fail(a.has("polygons") ? "polygons" : "stair", e.what());
+  }
+}
+
+std::vector<std::vector<Vec2>> terrainPolygons(const TerrainSpec& t) {
+  std::vector<std::vector<Vec2>> polys;
+  const double h0 = t.ground_height;
+  if (t.flat_ground) polys.push_back(flatGroundPolygon(h0));
+  if (t.stair) {
+    polys.push_back(stairPolygon(t.stair->x0, h0 + t.stair->height, t.stair->width, h0 + 0.05));
+    // the block's base sits below the ground surface (buried corners)
+    polys.back()[0].y() = polys.back()[1].y() = h0 - 0.05;
+  }
+  if (t.step) {
+    auto P = stepPolygon(t.step->x0, h0 + t.step->height);
+    P[0].y() = P[1].y() = h0 - 1.0;
+    polys.push_back(P);
+  }
+  for (const auto& P : t.polygons) polys.push_back(P);
+  return polys;
+}
+
 }  // namespace snakesim

@@ -146,4 +146,27 @@ void Hydrodynamics::outputValues(const Model& model, const Data& data, int /*act
   out.push_back(dissipation(model, data));
 }
 
+void describe(Archive& a, HydroCoefficients& c) {
+  a.number("c_t", c.c_t, Bound::kNonNegative, {"N s/m", "linear drag, tangential (paper 001: 0.2639)", "paper 001 eq 7"});
+  a.number("c_n", c.c_n, Bound::kNonNegative, {"N s/m", "linear drag, normal (paper 001: 4.2)", "paper 001 eq 7"});
+  if (!a.has("c_t2")) c.c_t2 = c.c_t;
+  if (!a.has("c_n2")) c.c_n2 = c.c_n;
+  a.number("c_t2", c.c_t2, Bound::kNonNegative, {"N s^2/m^2", "nonlinear drag, tangential (default c_t)", "paper 001 eq 8"});
+  a.number("c_n2", c.c_n2, Bound::kNonNegative, {"N s^2/m^2", "nonlinear drag, normal (default c_n)", "paper 001 eq 8"});
+  a.number("mu_n", c.mu_n, Bound::kNonNegative, {"kg", "added mass, normal (paper 001: 0.3957)", "paper 001 eq 6"});
+  a.number("lambda1", c.lambda1, Bound::kNonNegative, {"kg m^2", "rotational added inertia", "paper 001 eq 10"});
+  a.number("lambda2", c.lambda2, Bound::kNonNegative, {"N m s", "linear drag torque", "paper 001 eq 10"});
+  a.number("lambda3", c.lambda3, Bound::kNonNegative, {"N m s^2", "nonlinear drag torque", "paper 001 eq 10"});
+}
+
+void describe(Archive& a, FluidGeometry& g) {
+  a.number("a", g.a, Bound::kPositive, {"m", "half width of the elliptic cross-section", "paper 001 ref. [2]"});
+  a.number("b", g.b, Bound::kPositive, {"m", "half height of the cross-section", "paper 001 ref. [2]"});
+  a.number("rho", g.rho, Bound::kPositive, {"kg/m^3", "fluid density", "paper 001 ref. [2]"});
+  a.number("C_f", g.C_f, Bound::kNonNegative, {"", "skin friction coefficient", "paper 001 ref. [2]"});
+  a.number("C_D", g.C_D, Bound::kNonNegative, {"", "drag coefficient", "paper 001 ref. [2]"});
+  a.number("C_A", g.C_A, Bound::kNonNegative, {"", "added mass coefficient", "paper 001 ref. [2]"});
+  a.number("C_M", g.C_M, Bound::kNonNegative, {"", "added inertia coefficient", "paper 001 ref. [2]"});
+}
+
 }  // namespace snakesim

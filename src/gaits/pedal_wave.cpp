@@ -1,5 +1,9 @@
 #include "snakesim/gaits/pedal_wave.hpp"
 
+#include <stdexcept>
+
+#include "builtin.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -40,6 +44,45 @@ void pedalWaveReference(const PedalWaveGait& g, int n, double t, JointReference&
 std::optional<double> gaitPeriod(const PedalWaveGait& g) {
   if (g.omega == 0.0) return std::nullopt;
   return 2.0 * std::numbers::pi / std::abs(g.omega);
+}
+
+
+void describe(Archive& a, PedalWaveGait& g) {
+  a.number("A_p", g.A_p, Bound::kAny, {"rad", "amplitude A_p (paper 000: pi/4)", "paper 000 eq 1"});
+  a.number("omega", g.omega, Bound::kAny, {"rad/s", "temporal frequency omega (paper 000: pi)", "paper 000 eq 1"});
+  std::vector<double> eta = g.eta_joint.empty() ? std::vector<double>{g.eta} : g.eta_joint;
+  a.perItem("eta", eta, a.links() - 1, "joint", "", Bound::kAny,
+            {"rad", "spatial frequency eta, or eta_j per joint (paper 000: -2.2 pi / 5)", "paper 000 eqs 1, 34"});
+  if (eta.size() == 1) {
+    g.eta = eta[0];
+    g.eta_joint.clear();
+  } else {
+    g.eta_joint = eta;
+  }
+}
+
+namespace {
+
+class PedalWave final : public Gait {
+ public:
+  PedalWave(const PedalWaveGait& g, const Model& m) : g_(g), n_(m.nlink) {
+    if (!g_.eta_joint.empty() && static_cast<int>(g_.eta_joint.size()) != m.njoint())
+      throw std::invalid_argument("pedal_wave gait: eta needs 1 or N-1 values");
+  }
+  std::string type() const override { return PedalWaveGait::kTag; }
+  GaitOutput output() const override { return GaitOutput::kAngles; }
+  void reference(double t, JointReference& ref) const override { pedalWaveReference(g_, n_, t, ref); }
+  std::optional<double> period() const override { return gaitPeriod(g_); }
+
+ private:
+  PedalWaveGait g_;
+  int n_;
+};
+
+}  // namespace
+
+GaitEntry pedalWaveGaitEntry() {
+  return makeGaitEntry<PedalWaveGait, PedalWave>("vertical pedal wave (paper 000 eqs 1, 34)", GaitOutput::kAngles);
 }
 
 }  // namespace snakesim

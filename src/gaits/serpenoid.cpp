@@ -2,6 +2,7 @@
 #include <numbers>
 
 #include "snakesim/gaits/gait.hpp"
+#include "builtin.hpp"
 
 namespace snakesim {
 
@@ -45,6 +46,44 @@ std::optional<double> gaitPeriod(const SerpenoidGait& g, double L) {
   // the curve repeats when s advances by L / K_n
   if (g.accel > 0.0 || !(g.speed > 0.0) || !(g.K_n > 0.0)) return std::nullopt;
   return L / (g.K_n * g.speed);
+}
+
+
+void describe(Archive& a, SerpenoidGait& g) {
+  a.number("alpha", g.alpha, Bound::kAny, {"rad", "initial winding angle alpha", "paper 002 eqs 1-3, paper 004 eqs 7-8"});
+  a.number("K_n", g.K_n, Bound::kPositive, {"", "number of undulations (S-shapes) along the body", "paper 002 eq 1"});
+  a.number("body_length", g.body_length, Bound::kNonNegative,
+           {"m", "L of the curve; 0 = the sum of the link lengths", "paper 002 eq 1"});
+  a.number("speed", g.speed, Bound::kAny, {"m/s", "s', speed of travel along the curve, when accel = 0", "paper 002 eq 3"});
+  a.number("accel", g.accel, Bound::kNonNegative,
+           {"m/s^2", "a of paper 004's trapezoidal profile (s'' = a for t < T/10, 0 until 9T/10, -a until T); 0 = constant speed",
+            "paper 004 sec. 4"});
+  a.number("profile_T", g.profile_T, Bound::kPositive, {"s", "T of paper 004's profile", "paper 004 sec. 4"});
+}
+
+namespace {
+
+// paper 002 eqs 3-5 for a chain of n links of total (or given) length L.
+class Serpenoid final : public Gait {
+ public:
+  Serpenoid(const SerpenoidGait& g, const Model& m)
+      : g_(g), n_(m.nlink), L_(g.body_length > 0.0 ? g.body_length : m.totalLength()) {}
+  std::string type() const override { return SerpenoidGait::kTag; }
+  GaitOutput output() const override { return GaitOutput::kAngles; }
+  void reference(double t, JointReference& ref) const override { serpenoidReference(g_, n_, L_, t, ref); }
+  std::optional<double> period() const override { return gaitPeriod(g_, L_); }
+
+ private:
+  SerpenoidGait g_;
+  int n_;
+  double L_;
+};
+
+}  // namespace
+
+GaitEntry serpenoidGaitEntry() {
+  return makeGaitEntry<SerpenoidGait, Serpenoid>("serpenoid curve (paper 002 eqs 1-5, paper 004 eqs 7-8)",
+                                                 GaitOutput::kAngles);
 }
 
 }  // namespace snakesim

@@ -20,6 +20,23 @@ std::string integratorName(IntegratorParams::Type type) {
   return "unknown";
 }
 
+void describe(Archive& a, IntegratorParams& p) {
+  enumeration(a, "method", p.type,
+              {{"rk4", IntegratorParams::Type::kRK4},
+               {"semi_implicit_euler", IntegratorParams::Type::kSemiImplicitEuler},
+               {"dormand_prince", IntegratorParams::Type::kDormandPrince},
+               {"trbdf2", IntegratorParams::Type::kTrBdf2},
+               {"bdf", IntegratorParams::Type::kBdf}},
+              {"", "fixed-step RK4, symplectic Euler, adaptive Dormand-Prince 5(4), SUNDIALS ARKODE TR-BDF2 "
+                   "(paper 001's solver) or CVODE BDF",
+               ""});
+  a.number("dt", p.dt, Bound::kPositive, {"s", "step (first step of an adaptive method)", ""});
+  a.number("rtol", p.rtol, Bound::kPositive, {"", "relative tolerance (adaptive methods)", ""});
+  a.number("atol", p.atol, Bound::kPositive, {"", "absolute tolerance (adaptive methods)", ""});
+  a.number("dt_min", p.dt_min, Bound::kPositive, {"s", "smallest adaptive step; below it the run fails", ""});
+  a.number("dt_max", p.dt_max, Bound::kNonNegative, {"s", "largest adaptive step; 0 = the output interval", ""});
+}
+
 namespace {
 
 // State x = (q, v, act) packed in one vector; its rate is (v, qacc, act_dot).
@@ -47,10 +64,10 @@ struct StateVector {
 // are forward() at its state, so k1 is free: 4 evaluations per step.
 class RK4 final : public Integrator {
  public:
-  RK4(const IntegratorParams& p, const System& s)
-      : dt_(p.dt), sv_{s.model().nv, s.na()}, x0_(sv_.size()), xs_(sv_.size()), k_(sv_.size()), acc_(sv_.size()) {}
+  RK4(const IntegratorParams& p, const OdeSystem& s)
+      : dt_(p.dt), sv_{s.nv(), s.na()}, x0_(sv_.size()), xs_(sv_.size()), k_(sv_.size()), acc_(sv_.size()) {}
 
-  double step(const System& system, Data& data, double dt_max) override {
+  double step(const OdeSystem& system, Data& data, double dt_max) override {
     const double h = std::min(dt_, dt_max);
     const double t0 = data.time;
     sv_.get(data, x0_);
@@ -78,7 +95,7 @@ class RK4 final : public Integrator {
   }
 
  private:
-  void eval(const System& system, Data& data, double t) {
+  void eval(const OdeSystem& system, Data& data, double t) {
     sv_.set(data, xs_);
     data.time = t;
     system.forward(data);
@@ -94,7 +111,7 @@ class RK4 final : public Integrator {
 class SemiImplicitEuler final : public Integrator {
  public:
   explicit SemiImplicitEuler(const IntegratorParams& p) : dt_(p.dt) {}
-  double step(const System& system, Data& data, double dt_max) override {
+  double step(const OdeSystem& system, Data& data, double dt_max) override {
     const double h = std::min(dt_, dt_max);
     data.v += h * data.qacc;
     data.q += h * data.v;
@@ -109,13 +126,13 @@ class SemiImplicitEuler final : public Integrator {
   double dt_;
 };
 
-// Dormand-Prince 5(4) on the packed state; the stages run System::forward.
+// Dormand-Prince 5(4) on the packed state; the stages run OdeSystem::forward.
 class DormandPrince final : public Integrator {
  public:
-  DormandPrince(const IntegratorParams& p, const System& s)
-      : sv_{s.model().nv, s.na()}, dp_(p, sv_.size()), x_(sv_.size()), k0_(sv_.size()) {}
+  DormandPrince(const IntegratorParams& p, const OdeSystem& s)
+      : sv_{s.nv(), s.na()}, dp_(p, sv_.size()), x_(sv_.size()), k0_(sv_.size()) {}
 
-  double step(const System& system, Data& data, double dt_max) override {
+  double step(const OdeSystem& system, Data& data, double dt_max) override {
     double t = data.time;
     sv_.get(data, x_);
     sv_.rate(data, k0_);  // FSAL: the rate at the current state
@@ -141,7 +158,7 @@ class DormandPrince final : public Integrator {
 
 }  // namespace
 
-std::unique_ptr<Integrator> makeIntegrator(const IntegratorParams& params, const System& system) {
+std::unique_ptr<Integrator> makeIntegrator(const IntegratorParams& params, const OdeSystem& system) {
   if (!(params.dt > 0.0)) throw std::invalid_argument("integrator dt must be > 0");
   switch (params.type) {
     case IntegratorParams::Type::kRK4: return std::make_unique<RK4>(params, system);

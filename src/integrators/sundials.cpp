@@ -184,16 +184,16 @@ double StiffOdeSolver::time() const { return impl_->t; }
 
 namespace {
 
-// A System integrated by SUNDIALS: x = (q, v, act), x' = (v, qacc, act_dot).
+// An OdeSystem integrated by SUNDIALS: x = (q, v, act), x' = (v, qacc, act_dot).
 class SundialsIntegrator final : public Integrator {
  public:
-  SundialsIntegrator(const IntegratorParams& p, const System& s)
-      : nv_(s.model().nv), na_(s.na()), x_(2 * nv_ + na_), x_last_(2 * nv_ + na_),
+  SundialsIntegrator(const IntegratorParams& p, const OdeSystem& s)
+      : nv_(s.nv()), na_(s.na()), x_(2 * nv_ + na_), x_last_(2 * nv_ + na_),
         solver_(p.type == IntegratorParams::Type::kBdf ? StiffOdeSolver::Method::kBdf
                                                         : StiffOdeSolver::Method::kTrBdf2,
                 2 * nv_ + na_, p, [this](double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) { rhs(t, x, xdot); }) {}
 
-  double step(const System& system, Data& data, double dt_max) override {
+  double step(const OdeSystem& system, Data& data, double dt_max) override {
     system_ = &system;
     data_ = &data;
     pack(data, x_);
@@ -227,7 +227,7 @@ class SundialsIntegrator final : public Integrator {
     d.v = x.segment(nv_, nv_);
     d.act = x.segment(2 * nv_, na_);
   }
-  // the System's right-hand side on the caller's Data
+  // the system right-hand side on the caller's Data
   void rhs(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) {
     unpack(x, *data_);
     data_->time = t;
@@ -240,7 +240,7 @@ class SundialsIntegrator final : public Integrator {
   int nv_, na_;
   Eigen::VectorXd x_, x_last_;
   StiffOdeSolver solver_;
-  const System* system_ = nullptr;
+  const OdeSystem* system_ = nullptr;
   Data* data_ = nullptr;
   bool started_ = false;
   double t_last_ = 0.0;
@@ -249,7 +249,7 @@ class SundialsIntegrator final : public Integrator {
 
 }  // namespace
 
-std::unique_ptr<Integrator> makeSundialsIntegrator(const IntegratorParams& params, const System& system) {
+std::unique_ptr<Integrator> makeSundialsIntegrator(const IntegratorParams& params, const OdeSystem& system) {
   return std::make_unique<SundialsIntegrator>(params, system);
 }
 

@@ -1,5 +1,7 @@
 #include "snakesim/io/report.hpp"
 
+#include "snakesim/io/writers.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <charconv>
@@ -73,18 +75,10 @@ json readJson(const fs::path& path) {
   }
 }
 
-/// Writes next to the target and renames, so a reader never sees half a file.
+// Writes next to the target (unique temporary name, fsync) and renames, so a
+// reader never sees half a file: the one atomic writer of io/writers.hpp.
 void writeFileAtomic(const fs::path& path, const std::string& content) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("report: cannot write " + tmp.string());
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    if (!out) throw std::runtime_error("report: cannot write " + tmp.string());
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("report: cannot write " + path.string() + ": " + ec.message());
+  snakesim::writeFileAtomic(path.string(), content);
 }
 
 // ---------------------------------------------------------------------------

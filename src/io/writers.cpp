@@ -130,46 +130,19 @@ void writeTrajectoryCsv(const std::string& path, const Table& table) {
 }
 
 ojson metricsJson(const Metrics& m) {
+  // the one metric list (metrics/metrics.hpp), with the CoM and direction
+  // vectors after forward_distance_m
   ojson j = ojson::object();
-  j["duration_s"] = jnum(m.duration_s);
-  j["average_speed_m_per_s"] = jnum(m.average_speed_m_per_s);
-  j["forward_velocity_m_per_s"] = jnum(m.forward_velocity_m_per_s);
-  j["com_displacement_m"] = jnum(m.com_displacement_m);
-  j["forward_distance_m"] = jnum(m.forward_distance_m);
-  j["com_start_m"] = jvec(m.com_start_m);
-  j["com_end_m"] = jvec(m.com_end_m);
-  j["forward_direction"] = jvec(m.forward_direction);
-  j["energy_abs_J"] = jnum(m.energy_abs_J);
-  j["energy_net_J"] = jnum(m.energy_net_J);
-  j["average_power_W"] = jnum(m.average_power_W);
-  j["average_power_cycles_W"] = m.average_power_cycles_W ? jnum(*m.average_power_cycles_W) : ojson(nullptr);
-  j["gait_cycles"] = m.gait_cycles;
-  j["energy_per_distance_J_per_m"] = jnum(m.energy_per_distance_J_per_m);
-  j["cost_of_transport"] = jnum(m.cost_of_transport);
-  j["mean_square_torque_N2m2"] = jnum(m.mean_square_torque_N2m2);
-  j["mean_normal_slip_m_per_s"] = jnum(m.mean_normal_slip_m_per_s);
-  j["normal_slip_distance_m"] = jnum(m.normal_slip_distance_m);
-  j["locomotive_efficiency"] = jnum(m.locomotive_efficiency);
+  for (const auto& [name, value] : metricValues(m)) {
+    if (name == "gait_cycles") j[name] = m.gait_cycles;
+    else j[name] = jnum(value);
+    if (name == "forward_distance_m") {
+      j["com_start_m"] = jvec(m.com_start_m);
+      j["com_end_m"] = jvec(m.com_end_m);
+      j["forward_direction"] = jvec(m.forward_direction);
+    }
+  }
   return j;
-}
-
-std::vector<std::pair<std::string, double>> numericMetrics(const Metrics& m) {
-  return {{"duration_s", m.duration_s},
-          {"average_speed_m_per_s", m.average_speed_m_per_s},
-          {"forward_velocity_m_per_s", m.forward_velocity_m_per_s},
-          {"com_displacement_m", m.com_displacement_m},
-          {"forward_distance_m", m.forward_distance_m},
-          {"energy_abs_J", m.energy_abs_J},
-          {"energy_net_J", m.energy_net_J},
-          {"average_power_W", m.average_power_W},
-          {"average_power_cycles_W", m.average_power_cycles_W.value_or(std::nan(""))},
-          {"gait_cycles", static_cast<double>(m.gait_cycles)},
-          {"energy_per_distance_J_per_m", m.energy_per_distance_J_per_m},
-          {"cost_of_transport", m.cost_of_transport},
-          {"mean_square_torque_N2m2", m.mean_square_torque_N2m2},
-          {"mean_normal_slip_m_per_s", m.mean_normal_slip_m_per_s},
-          {"normal_slip_distance_m", m.normal_slip_distance_m},
-          {"locomotive_efficiency", m.locomotive_efficiency}};
 }
 
 ojson scenarioJson(const Scenario& scenario) {
@@ -214,7 +187,15 @@ ojson summaryJson(const Scenario& scenario, const System& system, const RunResul
                 {"total_mass_kg", link_mass},
                 {"total_length_m", model.totalLength()},
                 {"gravity_m_per_s2", model.g}};
-  j["terrain"] = terrainJson(scenario.terrain);  // issue 3: polygons for the report
+  // the terrain polygons for the report (empty when off)
+  ojson polys = ojson::array();
+  if (scenario.terrain.enabled)
+    for (const auto& P : Terrain(terrainPolygons(scenario.terrain)).polygonVertices()) {
+      ojson poly = ojson::array();
+      for (const auto& v : P) poly.push_back({v.x(), v.y()});
+      polys.push_back(poly);
+    }
+  j["terrain"] = {{"polygons", polys}};
   ojson integ = {{"method", integratorName(scenario.integrator.type)},
                  {"dt_s", scenario.integrator.dt},
                  {"steps", result.steps},

@@ -7,9 +7,6 @@
 
 namespace snakesim {
 
-namespace {
-
-// Initial tail-to-head direction: from the tail end of link 1 to the head tip.
 Vec2 tailToHead(const Model& model, const Data& data) {
   const int head = model.link_body.back();
   const Vec2 tip = data.X_world[head].transformPoint(Vec2(model.link_length.back(), 0.0));
@@ -18,21 +15,9 @@ Vec2 tailToHead(const Model& model, const Data& data) {
   return d.norm() > 0.0 ? Vec2(d / d.norm()) : Vec2(Vec2::UnitX());
 }
 
-}  // namespace
-
-MetricsAccumulator::MetricsAccumulator(const System& system, const Data& data0, std::optional<Vec2> forward)
-    : system_(system), period_(system.gaitPeriod()) {
-  const Model& model = system.model();
-  m_.com_start_m = centerOfMass(model, data0);
-  m_.forward_direction = forward ? Vec2(forward->normalized()) : tailToHead(model, data0);
-  t0_ = data0.time;
-  t_prev_ = data0.time;
-  prev_ = sample(data0);
-}
-
-MetricsAccumulator::Sample MetricsAccumulator::sample(const Data& data) const {
-  const Model& model = system_.model();
-  Sample s{0.0, 0.0, 0.0, 0.0};
+LocomotionSample locomotionSample(const Model& model, const Data& data) {
+  LocomotionSample s;
+  s.com = centerOfMass(model, data);
   for (int j = 0; j < model.njoint(); ++j) {
     // the actuator's own dof: the rotor of a series elastic actuator, else the joint
     const int d = model.actuatorDof(j);
@@ -49,9 +34,20 @@ MetricsAccumulator::Sample MetricsAccumulator::sample(const Data& data) const {
   return s;
 }
 
-void MetricsAccumulator::update(const Data& data) {
-  const Sample s = sample(data);
-  const double h = data.time - t_prev_;
+MetricsAccumulator::MetricsAccumulator(const LocomotionSample& s0, double t0, const Vec2& forward,
+                                       std::optional<double> period)
+    : t0_(t0), t_prev_(t0), prev_(s0), period_(period) {
+  m_.com_start_m = s0.com;
+  m_.forward_direction = forward.normalized();
+}
+
+MetricsAccumulator::MetricsAccumulator(const Model& model, const Data& data0, std::optional<Vec2> forward,
+                                       std::optional<double> period)
+    : MetricsAccumulator(locomotionSample(model, data0), data0.time,
+                         forward ? Vec2(forward->normalized()) : tailToHead(model, data0), period) {}
+
+void MetricsAccumulator::update(double t, const LocomotionSample& s) {
+  const double h = t - t_prev_;
   // trapezoidal rule over the step
   const double de_abs = 0.5 * h * (s.power_abs + prev_.power_abs);
   e_abs_ += de_abs;
@@ -62,25 +58,24 @@ void MetricsAccumulator::update(const Data& data) {
   if (period_ && *period_ > 0.0) {
     // a cycle boundary within 1e-9 of a period counts as reached (round-off)
     // (whole cycles counted from the start of the run, t0)
-    while (h > 0.0 && data.time >= t0_ + (cycles_ + 1) * *period_ - 1e-9 * *period_) {
-      const double t_cycle = std::min(data.time, t0_ + (cycles_ + 1) * *period_);
+    while (h > 0.0 && t >= t0_ + (cycles_ + 1) * *period_ - 1e-9 * *period_) {
+      const double t_cycle = std::min(t, t0_ + (cycles_ + 1) * *period_);
       const double frac = std::clamp((t_cycle - t_prev_) / h, 0.0, 1.0);
       cycle_energy_ = e_abs_ - de_abs + frac * de_abs;
       cycle_time_ = t_cycle - t0_;
       ++cycles_;
     }
   }
-  t_prev_ = data.time;
+  t_prev_ = t;
   prev_ = s;
 }
 
-Metrics MetricsAccumulator::finish(const Data& data) const {
-  const Model& model = system_.model();
+Metrics MetricsAccumulator::finish(double t, const LocomotionSample& s, double weight) const {
   Metrics m = m_;
   // averages over the run's own duration (it may start at t0 != 0)
-  const double T = data.time - t0_;
+  const double T = t - t0_;
   m.duration_s = T;
-  m.com_end_m = centerOfMass(model, data);
+  m.com_end_m = s.com;
   const Vec2 dp = m.com_end_m - m.com_start_m;
   m.com_displacement_m = dp.norm();
   m.forward_distance_m = dp.dot(m.forward_direction);
@@ -101,13 +96,32 @@ Metrics MetricsAccumulator::finish(const Data& data) const {
   if (m.com_displacement_m > 0.0) {
     // paper 002 eq 14: energy over distance travelled
     m.energy_per_distance_J_per_m = e_abs_ / m.com_displacement_m;
-    m.cost_of_transport = e_abs_ / (model.totalMass() * model.g * m.com_displacement_m);
+    m.cost_of_transport = e_abs_ / (weight * m.com_displacement_m);
   }
   // paper 004 eq 13, as derived (the extraction lost the formula): distance
   // over the product of the normal slip and the mean square torque
   if (m.normal_slip_distance_m > 0.0 && m.mean_square_torque_N2m2 > 0.0)
     m.locomotive_efficiency = m.com_displacement_m / (m.normal_slip_distance_m * m.mean_square_torque_N2m2);
   return m;
+}
+
+std::vector<std::pair<std::string, double>> metricValues(const Metrics& m) {
+  return {{"duration_s", m.duration_s},
+          {"average_speed_m_per_s", m.average_speed_m_per_s},
+          {"forward_velocity_m_per_s", m.forward_velocity_m_per_s},
+          {"com_displacement_m", m.com_displacement_m},
+          {"forward_distance_m", m.forward_distance_m},
+          {"energy_abs_J", m.energy_abs_J},
+          {"energy_net_J", m.energy_net_J},
+          {"average_power_W", m.average_power_W},
+          {"average_power_cycles_W", m.average_power_cycles_W.value_or(std::nan(""))},
+          {"gait_cycles", static_cast<double>(m.gait_cycles)},
+          {"energy_per_distance_J_per_m", m.energy_per_distance_J_per_m},
+          {"cost_of_transport", m.cost_of_transport},
+          {"mean_square_torque_N2m2", m.mean_square_torque_N2m2},
+          {"mean_normal_slip_m_per_s", m.mean_normal_slip_m_per_s},
+          {"normal_slip_distance_m", m.normal_slip_distance_m},
+          {"locomotive_efficiency", m.locomotive_efficiency}};
 }
 
 }  // namespace snakesim

@@ -1,5 +1,8 @@
 #include "snakesim/model/data.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace snakesim {
 
 Data::Data(const Model& model) {
@@ -26,9 +29,36 @@ Data::Data(const Model& model) {
   Ic.assign(nb, Mat3::Zero());
   prescribed.assign(nb, 0);
   ref.resize(model.njoint());
+  ref_ctl.resize(model.njoint());
   qacc_cmd = Eigen::VectorXd::Zero(nv);
   tau_hybrid = Eigen::VectorXd::Zero(nv);
-  resizeAct(0);
+  resizeAct(model.na);
+}
+
+Data::Data(int nv, int na, int njoint) {
+  q = Eigen::VectorXd::Zero(nv);
+  v = Eigen::VectorXd::Zero(nv);
+  qacc = Eigen::VectorXd::Zero(nv);
+  qfrc_actuator = Eigen::VectorXd::Zero(nv);
+  qfrc_passive = Eigen::VectorXd::Zero(nv);
+  ref.resize(njoint);
+  ref_ctl.resize(njoint);
+  resizeAct(na);
+}
+
+void check(const Model& model, const Data& data) {
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("Data does not fit the model: ") + what);
+  };
+  const auto nv = static_cast<Eigen::Index>(model.nv);
+  const auto nb = static_cast<size_t>(model.nbody);
+  need(data.q.size() == nv && data.v.size() == nv && data.qacc.size() == nv, "q, v, qacc must have nv entries");
+  need(data.qfrc_actuator.size() == nv && data.qfrc_passive.size() == nv, "qfrc_actuator, qfrc_passive must have nv entries");
+  need(data.act.size() == model.na && data.act_dot.size() == model.na, "act, act_dot must have model.na entries");
+  need(data.f_ext.size() == nb && data.X_world.size() == nb && data.V.size() == nb && data.IA.size() == nb &&
+           data.prescribed.size() == nb,
+       "body arrays must have nbody entries");
+  need(data.ref.phi.size() == model.njoint(), "the joint reference must have njoint entries");
 }
 
 void JointReference::resize(int njoint) {

@@ -116,4 +116,25 @@ int addRotor(Model& model, int joint, double m_r, double J_r, double gear) {
   return b;
 }
 
+void describe(Archive& a, SnakeParams& p) {
+  a.integer("links", p.links, 2, 100000, {"", "number of links N (paper 002: 16; paper 004: 20)", ""});
+  const int n = p.links;
+  a.perItem("link_length", p.length, n, "link", "", Bound::kPositive, {"m", "link length l_i", ""});
+  a.perItem("link_mass", p.mass, n, "link", "", Bound::kPositive, {"kg", "link mass m_i", ""});
+  a.perItem("link_inertia", p.inertia, n, "link", "rod", Bound::kPositive,
+            {"kg m^2", "rotational inertia about the link's CoM; rod = m l^2 / 12 (uniform rod)", ""});
+  a.perItem("com_offset", p.com_offset, n, "link", "center", Bound::kNonNegative,
+            {"m", "CoM distance from the link's proximal (tail-side) joint; center = l / 2", "paper 002 eqs 9-10 (d_i)"});
+  enumeration(a, "plane", p.plane, {{"horizontal", Plane::kHorizontal}, {"vertical", Plane::kVertical}},
+              {"", "horizontal: the XY plane, gravity only loads ground friction; vertical: the XZ plane, gravity in "
+                   "the plane",
+               ""});
+  // the centre of mass lies on the link, between its joints
+  auto at = [](const std::vector<double>& v, int i) { return v.size() == 1 ? v[0] : v[i]; };
+  for (int i = 0; i < n && !p.com_offset.empty() && !p.length.empty(); ++i)
+    if (at(p.com_offset, i) > at(p.length, i))
+      a.fail("com_offset", fmt::format("{} m is beyond the end of link {} (length {} m)", at(p.com_offset, i), i + 1,
+                                       at(p.length, i)));
+}
+
 }  // namespace snakesim

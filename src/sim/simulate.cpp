@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "snakesim/dynamics/kinematics.hpp"
 
 namespace snakesim {
 
@@ -15,78 +14,7 @@ int Table::column(const std::string& name) const {
   return -1;
 }
 
-std::vector<std::string> standardTrajectoryColumns(int nj) {
-  std::vector<std::string> c = {"time_s",   "base_x_m",       "base_y_m",       "base_heading_rad",
-                                "com_x_m",  "com_y_m",        "com_vx_m_per_s", "com_vy_m_per_s",
-                                "forward_velocity_m_per_s"};
-  for (int i = 1; i <= nj; ++i) c.push_back(fmt::format("phi_{}_rad", i));
-  for (int i = 1; i <= nj; ++i) c.push_back(fmt::format("phi_dot_{}_rad_per_s", i));
-  for (int i = 1; i <= nj; ++i) c.push_back(fmt::format("tau_{}_Nm", i));
-  for (int i = 1; i <= nj; ++i) c.push_back(fmt::format("phi_ref_{}_rad", i));
-  c.push_back("power_abs_W");
-  c.push_back("kinetic_energy_J");
-  c.push_back("potential_energy_J");
-  return c;
-}
-
-std::vector<std::string> trajectoryColumns(const System& system) {
-  std::vector<std::string> c = standardTrajectoryColumns(system.model().njoint());
-  // columns the force elements report (contact, springs, fluid, ...)
-  for (const auto& e : system.elements()) e->outputColumns(system.model(), c);
-  return c;
-}
-
-namespace {
-
-// One trajectory row at data's current state (outputs of forward() valid).
-void appendRow(const System& system, const Data& data, const Vec2& forward, std::vector<double>& out) {
-  const Model& m = system.model();
-  const Vec2 com = centerOfMass(m, data);
-  const Vec2 vcom = centerOfMassVelocity(m, data);
-  out.push_back(data.time);
-  out.push_back(data.q[0]);
-  out.push_back(data.q[1]);
-  out.push_back(data.q[2]);
-  out.push_back(com.x());
-  out.push_back(com.y());
-  out.push_back(vcom.x());
-  out.push_back(vcom.y());
-  out.push_back(vcom.dot(forward));
-  for (int d : m.joint_dof) out.push_back(data.q[d]);
-  for (int d : m.joint_dof) out.push_back(data.v[d]);
-  // actuator torques and power on the dof each actuator drives (the rotor of
-  // a series elastic actuator, else the joint)
-  for (int j = 0; j < m.njoint(); ++j) out.push_back(data.qfrc_actuator[m.actuatorDof(j)]);
-  for (int j = 0; j < m.njoint(); ++j) out.push_back(data.ref.phi[j]);
-  double p = 0.0;
-  for (int j = 0; j < m.njoint(); ++j) {
-    const int d = m.actuatorDof(j);
-    p += std::abs(data.qfrc_actuator[d] * data.v[d]);
-  }
-  out.push_back(p);
-  out.push_back(kineticEnergy(m, data));
-  out.push_back(potentialEnergy(m, data));
-  for (size_t k = 0; k < system.elements().size(); ++k)
-    system.elements()[k]->outputValues(m, data, system.actOffset(static_cast<int>(k)), out);
-}
-
-// Name of the first non-finite state entry, or "" if all are finite.
-std::string firstBadQuantity(const System& system, const Data& data) {
-  const Model& m = system.model();
-  for (int i = 0; i < m.nv; ++i)
-    if (!std::isfinite(data.q[i])) return fmt::format("q of {} = {}", m.body_name[i], data.q[i]);
-  for (int i = 0; i < m.nv; ++i)
-    if (!std::isfinite(data.v[i])) return fmt::format("velocity of {} = {}", m.body_name[i], data.v[i]);
-  for (int i = 0; i < data.act.size(); ++i)
-    if (!std::isfinite(data.act[i])) return fmt::format("force-law state act[{}] = {}", i, data.act[i]);
-  for (int i = 0; i < m.nv; ++i)
-    if (!std::isfinite(data.qacc[i])) return fmt::format("acceleration of {} = {}", m.body_name[i], data.qacc[i]);
-  return "";
-}
-
-}  // namespace
-
-RunResult simulate(const System& system, Data& data, const IntegratorParams& integrator_params,
+RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& integrator_params,
                    const RunOptions& options, const std::function<void(double)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
@@ -95,17 +23,18 @@ RunResult simulate(const System& system, Data& data, const IntegratorParams& int
   const double t_end = t0 + options.duration;
   // outputs at the initial state
   system.forward(data);
-  MetricsAccumulator metrics(system, data, options.forward);
-  result.trajectory.columns = trajectoryColumns(system);
+  MetricsAccumulator metrics(system.sample(data), data.time,
+                             options.forward ? *options.forward : system.initialForward(data), system.gaitPeriod());
+  result.trajectory.columns = system.trajectoryColumns();
   const double out_dt = options.output_rate > 0.0 ? 1.0 / options.output_rate : 0.0;
   const size_t expected_rows =
       out_dt > 0.0 ? static_cast<size_t>(options.duration / out_dt) + 2
                    : static_cast<size_t>(options.duration / integrator_params.dt) + 2;
   result.trajectory.values.reserve(expected_rows * result.trajectory.columns.size());
   // forward direction used in the velocity column: the metrics' one
-  const Vec2 fwd = metrics.finish(data).forward_direction;
-  appendRow(system, data, fwd, result.trajectory.values);
-  std::string bad = firstBadQuantity(system, data);
+  const Vec2 fwd = metrics.forwardDirection();
+  system.appendRow(data, fwd, result.trajectory.values);
+  std::string bad = system.firstBadQuantity(data);
   long k_out = 1;
   double next_progress = 0.01;
   // a time within this of a target counts as reached (round-off of sums of steps)
@@ -125,12 +54,12 @@ RunResult simulate(const System& system, Data& data, const IntegratorParams& int
     // a step that lands within round-off of an output time or the end takes its exact value
     if (std::abs(data.time - t_end) <= eps) data.time = t_end;
     else if (out_dt > 0.0 && std::abs(data.time - (t0 + k_out * out_dt)) <= eps) data.time = t0 + k_out * out_dt;
-    bad = firstBadQuantity(system, data);
+    bad = system.firstBadQuantity(data);
     if (!bad.empty()) break;
-    metrics.update(data);
+    metrics.update(data.time, system.sample(data));
     const bool at_end = data.time >= t_end - eps;
     if (out_dt == 0.0 || data.time >= t0 + k_out * out_dt - eps || at_end) {
-      appendRow(system, data, fwd, result.trajectory.values);
+      system.appendRow(data, fwd, result.trajectory.values);
       while (out_dt > 0.0 && t0 + k_out * out_dt <= data.time + eps) ++k_out;
     }
     if (progress && (data.time - t0) / options.duration >= next_progress) {
@@ -145,7 +74,7 @@ RunResult simulate(const System& system, Data& data, const IntegratorParams& int
   } else {
     result.completed = true;
   }
-  result.metrics = metrics.finish(data);
+  result.metrics = metrics.finish(data.time, system.sample(data), system.weight());
   result.evaluations = integrator->evaluations();
   result.rejected = integrator->rejected();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

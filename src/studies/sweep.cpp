@@ -1,3 +1,4 @@
+#include "snakesim/sim/run_scenario.hpp"
 #include "snakesim/studies/sweep.hpp"
 
 #include <algorithm>

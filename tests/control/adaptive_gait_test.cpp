@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "snakesim/actuators/series_elastic.hpp"
+#include "snakesim/control/adaptive_gait.hpp"
 #include "snakesim/environment/contact.hpp"
 #include "snakesim/sim/simulate.hpp"
 
@@ -12,7 +13,7 @@ namespace snakesim {
 namespace {
 
 // Paper 000's robot on ground with the stair ahead of the head.
-std::unique_ptr<System> paperRobot(JointController::Type type, double k_c) {
+std::unique_ptr<System> paperRobot(bool adaptive, double k_c) {
   SnakeParams p;
   p.links = 6;
   p.length = {0.07};
@@ -27,12 +28,12 @@ std::unique_ptr<System> paperRobot(JointController::Type type, double k_c) {
   el.push_back(std::make_unique<SeriesElasticSpring>(std::vector<double>{sp.stiffness}));
   PedalWaveGait g;
   g.eta = -2.0 * std::numbers::pi / 5.0;
-  JointController c;
-  c.type = type;
-  c.kp = 30.0;
-  c.kd = 15.0;
+  AdaptivePedalControl c;
+  c.motor.kp = 30.0;
+  c.motor.kd = 15.0;
   c.adaptive.k_c = k_c;
-  return std::make_unique<System>(std::move(m), std::move(el), g, c);
+  if (adaptive) return std::make_unique<System>(std::move(m), std::move(el), g, c);
+  return std::make_unique<System>(std::move(m), std::move(el), g, c.motor);
 }
 
 RunResult run(const System& sys, double T) {
@@ -66,8 +67,8 @@ TEST(AdaptiveGait, AdmittanceSettlesToTheStaticDeflection) {
 }
 
 TEST(AdaptiveGait, ZeroGainReproducesTheOpenLoopGaitExactly) {
-  const auto open = paperRobot(JointController::Type::kMotorPd, 0.0);
-  const auto adapt = paperRobot(JointController::Type::kAdaptivePedal, 0.0);
+  const auto open = paperRobot(false, 0.0);
+  const auto adapt = paperRobot(true, 0.0);
   EXPECT_EQ(adapt->controllerNumStates(), 10);
   const RunResult a = run(*open, 3.0), b = run(*adapt, 3.0);
   ASSERT_TRUE(a.completed && b.completed);
@@ -79,7 +80,7 @@ TEST(AdaptiveGait, ZeroGainReproducesTheOpenLoopGaitExactly) {
 }
 
 TEST(AdaptiveGait, NonzeroGainBendsTheGaitWithTheSpringTorque) {
-  const auto adapt = paperRobot(JointController::Type::kAdaptivePedal, 10.1);
+  const auto adapt = paperRobot(true, 10.1);
   Data d = adapt->makeData();
   adapt->setInitialState(d, 0.0, Vec3::Zero(), false, false);
   IntegratorParams ip;
@@ -92,16 +93,16 @@ TEST(AdaptiveGait, NonzeroGainBendsTheGaitWithTheSpringTorque) {
   ASSERT_TRUE(r.completed) << r.failure;
   const int o = adapt->controllerActOffset();
   double dev = 0.0;
-  for (int j = 0; j < 5; ++j) dev = std::max(dev, std::abs(d.act[o + j] - adapt->nominalSpatialFrequency(j)));
+  const auto& ctl = dynamic_cast<const AdaptivePedalController&>(adapt->controller());
+  for (int j = 0; j < 5; ++j) dev = std::max(dev, std::abs(d.act[o + j] - ctl.nominalSpatialFrequency(j)));
   EXPECT_GT(dev, 1e-4) << "Pi should leave Pi_n under spring torque";
 }
 
 TEST(AdaptiveGait, RejectsAGaitOtherThanPedalWaveAndMissingRotors) {
   SnakeParams p;
   p.links = 3;
-  JointController c;
-  c.type = JointController::Type::kMotorPd;
-  EXPECT_THROW(System(buildSnake(p), {}, PedalWaveGait{}, c), std::invalid_argument);
+  EXPECT_THROW(System(buildSnake(p), {}, PedalWaveGait{}, MotorPdControl{}), std::invalid_argument);
+  EXPECT_THROW(System(buildSnake(p), {}, SerpenoidGait{}, AdaptivePedalControl{}), std::invalid_argument);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "snakesim/dynamics/kinematics.hpp"
 #include "snakesim/environment/ground.hpp"
 #include "snakesim/integrators/integrator.hpp"
+#include "snakesim/system/system.hpp"
 #include "test_util.hpp"
 
 namespace snakesim {
@@ -41,15 +42,10 @@ constexpr double kRestSpeedTol = 1e-14;
 // Vertical plane with gravity, no friction or torque: E = K + V conserved.
 constexpr double kGravityEnergyDuration = 2.0;
 
-JointController openLoop() {
-  JointController c;
-  c.type = JointController::Type::kOpenLoopTorque;
-  return c;
-}
+OpenLoopControl openLoop() { return OpenLoopControl{}; }
 
-JointController computedTorque() {
-  JointController c;
-  c.type = JointController::Type::kComputedTorque;
+ComputedTorqueControl computedTorque() {
+  ComputedTorqueControl c;
   c.kp = 100.0;
   c.kd = 20.0;
   return c;

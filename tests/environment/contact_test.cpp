@@ -77,8 +77,7 @@ void settleOnGround(ContactParams::Mode mode, double radius) {
   const Model m = chain(6, 0.07);
   std::vector<std::unique_ptr<ForceElement>> el;
   el.push_back(std::make_unique<TerrainContact>(Terrain({flatGroundPolygon()}), params(mode, radius)));
-  JointController c;
-  c.type = JointController::Type::kPdTorque;
+  PdTorqueControl c;
   c.kp = 1.0;
   c.kd = 0.05;
   const System sys(m, std::move(el), NoGait{}, c);

@@ -1,4 +1,5 @@
 // Hydrodynamic force law of paper 001 (eqs 5-10) and its ForceElement.
+#include "snakesim/sim/run_scenario.hpp"
 #include "snakesim/environment/hydrodynamics.hpp"
 
 #include <cmath>
@@ -11,7 +12,7 @@
 #include "snakesim/dynamics/kinematics.hpp"
 #include "snakesim/dynamics/rnea.hpp"
 #include "snakesim/environment/ground.hpp"
-#include "snakesim/io/scenario.hpp"
+#include "snakesim/scenario/scenario.hpp"
 #include "snakesim/sim/simulate.hpp"
 #include "test_util.hpp"
 
@@ -179,8 +180,7 @@ TEST(Hydrodynamics, AddedMassEntersExactlyNotLagged) {
     std::vector<std::unique_ptr<ForceElement>> env;
     env.push_back(std::make_unique<Hydrodynamics>(hp));
     env.push_back(std::make_unique<ConstantLinkForce>(Vec2(0.0, kForce)));
-    JointController ctl;
-    ctl.type = JointController::Type::kOpenLoopTorque;
+    OpenLoopControl ctl;
     const System sys(buildSnake(sp), std::move(env), NoGait{}, ctl);
     const double m = 0.6597, mu = c.mu_n;
     Data d = sys.makeData();
@@ -227,8 +227,7 @@ TEST(Hydrodynamics, LinkStartedWithNormalVelocityKeepsItsMomentum) {
   hp.coefficients = {c};
   std::vector<std::unique_ptr<ForceElement>> env;
   env.push_back(std::make_unique<Hydrodynamics>(hp));
-  JointController ctl;
-  ctl.type = JointController::Type::kOpenLoopTorque;
+  OpenLoopControl ctl;
   const System sys(buildSnake(paperSnake(1)), std::move(env), NoGait{}, ctl);
   Data d = sys.makeData();
   sys.setInitialState(d, 0.0, Vec3(0.0, 0.0, 0.3), false, false);
@@ -280,8 +279,7 @@ std::unique_ptr<System> passiveChain(int n, const Vec2& current) {
   hp.current = current;
   std::vector<std::unique_ptr<ForceElement>> env;
   env.push_back(std::make_unique<Hydrodynamics>(hp));
-  JointController ctl;
-  ctl.type = JointController::Type::kOpenLoopTorque;  // no actuation
+  OpenLoopControl ctl;  // no actuation
   return std::make_unique<System>(buildSnake(paperSnake(n)), std::move(env), NoGait{}, ctl);
 }
 
@@ -336,7 +334,7 @@ TEST(Hydrodynamics, LandModelIsTheSpecialCaseWithZeroFluidCoefficients) {
     g.alpha = 0.5;
     g.omega = 2.0;
     g.delta = 0.6;
-    JointController ctl;
+    ComputedTorqueControl ctl;
     std::vector<std::unique_ptr<ForceElement>> land_env, swim_env;
     land_env.push_back(std::make_unique<GroundFriction>(law));
     swim_env.push_back(std::make_unique<Hydrodynamics>(HydroParams{}));
@@ -402,9 +400,9 @@ TEST(HydrodynamicsScenario, WaterSectionBuildsTheFluidElementAndBadInputNamesLin
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message({parseOverride("environment.water.c_n=-1")}), "--set: environment.water.c_n: must be >= 0, got -1");
+  EXPECT_EQ(message({parseOverride("environment.water.c_n=-1")}), "--set: environment.water.c_n: must be >= 0, got -1 N s/m");
   EXPECT_EQ(message({parseOverride("environment.water={geometry: {rho: 0}}")}),
-            "--set: environment.water.geometry.rho: must be > 0, got 0");
+            "--set: environment.water.geometry.rho: must be > 0, got 0 kg/m^3");
   EXPECT_NE(message({parseOverride("environment.water.geometry={a: 0.03}")}).find("give either geometry or the coefficients"),
             std::string::npos);
   EXPECT_NE(message({parseOverride("integrator.rtol=0")}).find("integrator.rtol"), std::string::npos);

@@ -9,7 +9,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "snakesim/io/scenario.hpp"
+#include "snakesim/sim/run_scenario.hpp"
+#include "snakesim/scenario/scenario.hpp"
 
 namespace snakesim {
 namespace {

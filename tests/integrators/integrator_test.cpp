@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "snakesim/integrators/integrator.hpp"
+#include "snakesim/system/system.hpp"
 #include "test_util.hpp"
 
 namespace snakesim {
@@ -31,11 +32,7 @@ constexpr double kDpToleranceFactor = 10.0;
 // Landing on the end time exactly (s).
 constexpr double kTimeTol = 1e-12;
 
-JointController openLoop() {
-  JointController c;
-  c.type = JointController::Type::kOpenLoopTorque;
-  return c;
-}
+OpenLoopControl openLoop() { return OpenLoopControl{}; }
 
 // ---- single free rod with a closed-form motion -------------------------------
 struct Rod {

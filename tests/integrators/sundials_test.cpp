@@ -14,7 +14,7 @@ namespace {
 constexpr double kOutputTimeTol = 1e-12;  // output rows land on the output grid
 
 // The paper 001 complex-model swimmer (N links, 2l = 0.14 m, m = 0.6597 kg).
-std::unique_ptr<System> swimmer(int n, JointController ctl) {
+std::unique_ptr<System> swimmer(int n, const ComponentSpec& ctl) {
   SnakeParams sp;
   sp.links = n;
   sp.length = {0.14};
@@ -49,7 +49,7 @@ RunResult run(const System& sys, IntegratorParams ip, double duration) {
 double endError(const RunResult& a, const RunResult& ref) { return (a.metrics.com_end_m - ref.metrics.com_end_m).norm(); }
 
 TEST(Sundials, TrBdf2AndBdfConvergeToTheReferenceAsToleranceTightens) {
-  const auto sys = swimmer(5, JointController{});
+  const auto sys = swimmer(5, ComputedTorqueControl{});
   IntegratorParams rk;
   rk.dt = 1e-4;
   const RunResult ref = run(*sys, rk, 3.0);
@@ -79,7 +79,7 @@ TEST(Sundials, TrBdf2AndBdfConvergeToTheReferenceAsToleranceTightens) {
 }
 
 TEST(Sundials, RejectsNonPositiveTolerances) {
-  const auto sys = swimmer(3, JointController{});
+  const auto sys = swimmer(3, ComputedTorqueControl{});
   IntegratorParams ip;
   ip.type = IntegratorParams::Type::kTrBdf2;
   ip.rtol = 0.0;
@@ -97,8 +97,7 @@ TEST(Sundials, RejectsNonPositiveTolerances) {
 // implicit methods run it at a fraction of the evaluations RK4 needs at a
 // stable step.
 TEST(Sundials, StiffTorquePdRunsWhereExplicitRk4Fails) {
-  JointController pd;
-  pd.type = JointController::Type::kPdTorque;
+  PdTorqueControl pd;
   pd.kp = 20.0;
   pd.kd = 5.0;
   const auto sys = swimmer(5, pd);

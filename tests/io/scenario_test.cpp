@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "snakesim/environment/ground.hpp"
-#include "snakesim/io/scenario.hpp"
+#include "snakesim/scenario/scenario.hpp"
 
 namespace snakesim {
 namespace {
@@ -87,17 +87,17 @@ TEST(Scenario, DefaultsFillEveryKey) {
   EXPECT_TRUE(s.robot.com_offset.empty());  // center
   EXPECT_EQ(s.robot.plane, Plane::kHorizontal);
   EXPECT_EQ(s.robot.g, 9.81);
-  ASSERT_TRUE(s.ground.enabled);
-  const auto& c = std::get<CoulombFriction>(s.ground.law);
+  ASSERT_TRUE(s.groundFriction());
+  const auto& c = s.ground.get<CoulombFriction>();
   EXPECT_EQ(c.mu_t, 0.01);
   EXPECT_EQ(c.mu_n, 0.55);
   EXPECT_EQ(c.v_c, 1e-3);
-  const auto& g = std::get<SerpenoidGait>(s.gait);
+  const auto& g = s.gait.get<SerpenoidGait>();
   EXPECT_EQ(g.alpha, SerpenoidGait{}.alpha);
   EXPECT_EQ(g.speed, SerpenoidGait{}.speed);
-  EXPECT_EQ(s.controller.type, JointController::Type::kComputedTorque);
-  EXPECT_EQ(s.controller.kp, 20.0);
-  EXPECT_EQ(s.controller.kd, 5.0);
+  EXPECT_EQ(controllerTag(s), "computed_torque");
+  EXPECT_EQ(s.controller.get<ComputedTorqueControl>().kp, 20.0);
+  EXPECT_EQ(s.controller.get<ComputedTorqueControl>().kd, 5.0);
   EXPECT_EQ(s.integrator.type, IntegratorParams::Type::kRK4);
   EXPECT_EQ(s.integrator.dt, 1e-4);
   EXPECT_EQ(s.initial.base_pose, Vec3::Zero());
@@ -122,21 +122,21 @@ TEST(Scenario, EveryKeyReachesTheStructs) {
   EXPECT_EQ(s.robot.inertia, std::vector<double>{0.001});
   EXPECT_EQ(s.robot.com_offset, (std::vector<double>{0.05, 0.1, 0.1, 0.2}));
   EXPECT_EQ(s.robot.g, 9.5);
-  const auto& c = std::get<CoulombFriction>(s.ground.law);
+  const auto& c = s.ground.get<CoulombFriction>();
   EXPECT_EQ(c.mu_t, 0.02);
   EXPECT_EQ(c.mu_n, 0.6);
   EXPECT_EQ(c.v_c, 0.002);
-  const auto& g = std::get<SerpenoidGait>(s.gait);
+  const auto& g = s.gait.get<SerpenoidGait>();
   EXPECT_EQ(g.alpha, 0.4);
   EXPECT_EQ(g.K_n, 2.0);
   EXPECT_EQ(g.body_length, 1.5);
   EXPECT_EQ(g.speed, 0.3);
   EXPECT_EQ(g.accel, 1.0);
   EXPECT_EQ(g.profile_T, 6.0);
-  EXPECT_EQ(s.controller.type, JointController::Type::kPdTorque);
-  EXPECT_EQ(s.controller.kp, 30.0);
-  EXPECT_EQ(s.controller.kd, 6.0);
-  EXPECT_EQ(s.controller.tau_limit, 2.0);
+  EXPECT_EQ(controllerTag(s), "pd_torque");
+  EXPECT_EQ(s.controller.get<PdTorqueControl>().kp, 30.0);
+  EXPECT_EQ(s.controller.get<PdTorqueControl>().kd, 6.0);
+  EXPECT_EQ(s.controller.get<PdTorqueControl>().tau_limit, 2.0);
   EXPECT_EQ(s.integrator.type, IntegratorParams::Type::kDormandPrince);
   EXPECT_EQ(s.integrator.dt, 1e-3);
   EXPECT_EQ(s.integrator.rtol, 1e-7);
@@ -152,13 +152,13 @@ TEST(Scenario, EveryKeyReachesTheStructs) {
 
 TEST(Scenario, GroundModels) {
   const auto viscous = parse("environment: {ground: {model: viscous, c_t: 1, c_n: 5.5}}\n");
-  EXPECT_EQ(std::get<ViscousFriction>(viscous.ground.law).c_t, 1.0);
-  EXPECT_EQ(std::get<ViscousFriction>(viscous.ground.law).c_n, 5.5);
+  EXPECT_EQ(viscous.ground.get<ViscousFriction>().c_t, 1.0);
+  EXPECT_EQ(viscous.ground.get<ViscousFriction>().c_n, 5.5);
 
   const auto st = parse(
       "environment:\n  ground: {model: coulomb_static, mu_t: 0.2, mu_n: 0.5, f_static_t: 4, f_static_n: 1,\n"
       "    l_t: 1.0e-5, l_n: 2.0e-5, damping_t: 3, damping_n: 4, v_threshold: 0.01}\n");
-  const auto& p = std::get<StaticCoulombFriction>(st.ground.law);
+  const auto& p = st.ground.get<StaticCoulombFriction>();
   EXPECT_EQ(p.mu_t, 0.2);
   EXPECT_EQ(p.mu_n, 0.5);
   EXPECT_EQ(p.f_s_t, 4.0);
@@ -170,35 +170,34 @@ TEST(Scenario, GroundModels) {
   EXPECT_EQ(p.v_reg, 0.01);
 
   const auto iso = parse("environment: {ground: {model: coulomb, isotropic: 0.3}}\n");
-  EXPECT_EQ(std::get<CoulombFriction>(iso.ground.law).mu_t, 0.3);
-  EXPECT_EQ(std::get<CoulombFriction>(iso.ground.law).mu_n, 0.3);
+  EXPECT_EQ(iso.ground.get<CoulombFriction>().mu_t, 0.3);
+  EXPECT_EQ(iso.ground.get<CoulombFriction>().mu_n, 0.3);
   const auto iso_v = parse("environment: {ground: {model: viscous, isotropic: 2}}\n");
-  EXPECT_EQ(std::get<ViscousFriction>(iso_v.ground.law).c_t, 2.0);
-  EXPECT_EQ(std::get<ViscousFriction>(iso_v.ground.law).c_n, 2.0);
+  EXPECT_EQ(iso_v.ground.get<ViscousFriction>().c_t, 2.0);
+  EXPECT_EQ(iso_v.ground.get<ViscousFriction>().c_n, 2.0);
 
-  EXPECT_FALSE(parse("environment: {ground: {model: none}}\n").ground.enabled);
+  EXPECT_FALSE(parse("environment: {ground: {model: none}}\n").groundFriction());
 }
 
 TEST(Scenario, Gaits) {
   const auto sin = parse("gait: {type: sinusoid, alpha: 0.3, omega: 4, delta: 0.7, phi0: 0.1, pattern: eel_like}\n");
-  const auto& g = std::get<SinusoidGait>(sin.gait);
+  const auto& g = sin.gait.get<SinusoidGait>();
   EXPECT_EQ(g.alpha, 0.3);
   EXPECT_EQ(g.omega, 4.0);
   EXPECT_EQ(g.delta, 0.7);
   EXPECT_EQ(g.phi0, 0.1);
   EXPECT_EQ(g.scaling, SinusoidGait::Scaling::kEelLike);
-  EXPECT_EQ(std::get<SinusoidGait>(parse("gait: {type: sinusoid}\n").gait).scaling,
+  EXPECT_EQ(parse("gait: {type: sinusoid}\n").gait.get<SinusoidGait>().scaling,
             SinusoidGait::Scaling::kLateralUndulation);
 
   // a torque wave runs open loop unless told otherwise
   const auto tw = parse("gait: {type: torque_wave, tau_max: 0.5, omega: 2}\n");
-  EXPECT_EQ(std::get<TorqueWaveGait>(tw.gait).tau_max, 0.5);
-  EXPECT_EQ(std::get<TorqueWaveGait>(tw.gait).omega, 2.0);
-  EXPECT_EQ(tw.controller.type, JointController::Type::kOpenLoopTorque);
+  EXPECT_EQ(tw.gait.get<TorqueWaveGait>().tau_max, 0.5);
+  EXPECT_EQ(tw.gait.get<TorqueWaveGait>().omega, 2.0);
+  EXPECT_EQ(controllerTag(tw), "open_loop");
 
-  EXPECT_TRUE(std::holds_alternative<NoGait>(parse("gait: {type: none}\n").gait));
-  EXPECT_EQ(parse("gait: {type: none}\ncontroller: {type: open_loop}\n").controller.type,
-            JointController::Type::kOpenLoopTorque);
+  EXPECT_TRUE(parse("gait: {type: none}\n").gait.is<NoGait>());
+  EXPECT_EQ(controllerTag(parse("gait: {type: none}\ncontroller: {type: open_loop}\n")), "open_loop");
 }
 
 TEST(Scenario, LoadsAFile) {
@@ -238,7 +237,7 @@ TEST(Scenario, OverridesApplyBeforeValidation) {
   EXPECT_EQ(s.robot.links, 2);
   EXPECT_EQ(s.robot.length, (std::vector<double>{0.3, 0.4}));
   EXPECT_TRUE(s.robot.com_offset.empty());
-  EXPECT_EQ(std::get<SerpenoidGait>(s.gait).alpha, 0.8);  // the later override wins
+  EXPECT_EQ(s.gait.get<SerpenoidGait>().alpha, 0.8);  // the later override wins
   EXPECT_EQ(s.resolved["gait"]["alpha"].as<std::string>(), "0.8");
   EXPECT_EQ(s.resolved["robot"]["links"].as<int>(), 2);
 }
@@ -248,8 +247,8 @@ TEST(Scenario, OverridesCreateMissingSections) {
                                          parseOverride("environment.ground.model=viscous"),
                                          parseOverride("environment.ground.c_n=7")});
   EXPECT_EQ(s.integrator.type, IntegratorParams::Type::kSemiImplicitEuler);
-  EXPECT_EQ(std::get<ViscousFriction>(s.ground.law).c_n, 7.0);
-  EXPECT_EQ(std::get<ViscousFriction>(s.ground.law).c_t, ViscousFriction{}.c_t);
+  EXPECT_EQ(s.ground.get<ViscousFriction>().c_n, 7.0);
+  EXPECT_EQ(s.ground.get<ViscousFriction>().c_t, ViscousFriction{}.c_t);
 }
 
 // ---- the resolved scenario ------------------------------------------------------
@@ -332,8 +331,8 @@ TEST(Scenario, BuildSystemUsesEveryRobotValue) {
   const auto* ground = dynamic_cast<const GroundFriction*>(sys->elements()[0].get());
   ASSERT_NE(ground, nullptr);
   EXPECT_EQ(std::get<CoulombFriction>(ground->law()).mu_n, 0.6);
-  EXPECT_EQ(sys->controller().type, JointController::Type::kPdTorque);
-  EXPECT_EQ(std::get<SerpenoidGait>(sys->gait()).K_n, 2.0);
+  EXPECT_EQ(sys->controller().type(), "pd_torque");
+  EXPECT_EQ(sys->gaitSpec().get<SerpenoidGait>().K_n, 2.0);
 }
 
 TEST(Scenario, BuildSystemRodInertiaAndNoGround) {
@@ -371,16 +370,18 @@ TEST(Experiments, Paper002FilesHoldTaguchiRowOne) {
     EXPECT_EQ(s.robot.links, 16) << name;
     EXPECT_EQ(s.robot.length, std::vector<double>{0.08}) << name;
     EXPECT_EQ(s.robot.mass, std::vector<double>{0.1}) << name;
-    const auto& g = std::get<SerpenoidGait>(s.gait);
+    const auto& g = s.gait.get<SerpenoidGait>();
     EXPECT_EQ(g.alpha, 0.4) << name;
     EXPECT_EQ(g.K_n, 1.0) << name;
-    EXPECT_EQ(s.controller.type, JointController::Type::kComputedTorque) << name;
+    EXPECT_EQ(controllerTag(s), "computed_torque") << name;
   }
-  const auto& c = std::get<CoulombFriction>(loadScenario(experiment("demo_serpentine_002")).ground.law);
+  const Scenario demo = loadScenario(experiment("demo_serpentine_002"));
+  const auto& c = demo.ground.get<CoulombFriction>();
   EXPECT_EQ(c.mu_t, 0.01);
   EXPECT_EQ(c.mu_n, 0.55);
-  EXPECT_EQ(std::get<CoulombFriction>(loadScenario(experiment("paper002_coulomb")).ground.law).mu_n, 0.55);
-  const auto& v = std::get<ViscousFriction>(loadScenario(experiment("paper002_viscous")).ground.law);
+  EXPECT_EQ(loadScenario(experiment("paper002_coulomb")).ground.get<CoulombFriction>().mu_n, 0.55);
+  const Scenario viscous = loadScenario(experiment("paper002_viscous"));
+  const auto& v = viscous.ground.get<ViscousFriction>();
   EXPECT_EQ(v.c_t, 1.0);
   EXPECT_EQ(v.c_n, 5.5);
 }
@@ -390,28 +391,28 @@ TEST(Experiments, Paper004FilesHoldItsCases) {
   const Scenario c2 = loadScenario(experiment("paper004_case2"));
   for (const Scenario* s : {&c1, &c2}) {
     EXPECT_EQ(s->robot.links, 20);
-    const auto& g = std::get<SerpenoidGait>(s->gait);
+    const auto& g = s->gait.get<SerpenoidGait>();
     EXPECT_NEAR(g.alpha, 60.0 * std::numbers::pi / 180.0, 1e-15);
     EXPECT_EQ(g.K_n, 1.0);
     EXPECT_EQ(g.accel, 1.0);
     EXPECT_EQ(g.profile_T, 8.0);
     EXPECT_EQ(s->run.duration, 8.0);
   }
-  const auto& p1 = std::get<StaticCoulombFriction>(c1.ground.law);
+  const auto& p1 = c1.ground.get<StaticCoulombFriction>();
   EXPECT_EQ(p1.mu_t, 0.001);
   EXPECT_EQ(p1.mu_n, 0.5);
   EXPECT_EQ(p1.l_t, 1e-5);
   EXPECT_EQ(p1.f_s_t, 5.0);
   EXPECT_EQ(p1.l_n, 0.0);
   EXPECT_EQ(p1.f_s_n, 0.0);
-  const auto& p2 = std::get<StaticCoulombFriction>(c2.ground.law);
+  const auto& p2 = c2.ground.get<StaticCoulombFriction>();
   EXPECT_EQ(p2.mu_t, 0.2);
   EXPECT_EQ(p2.mu_n, 0.5);
   EXPECT_EQ(p2.f_s_t, 4.0);
   const Scenario tw = loadScenario(experiment("paper004_torque_wave"));
-  EXPECT_EQ(std::get<TorqueWaveGait>(tw.gait).tau_max, 0.8);
-  EXPECT_EQ(tw.controller.type, JointController::Type::kOpenLoopTorque);
-  const auto& p3 = std::get<StaticCoulombFriction>(tw.ground.law);
+  EXPECT_EQ(tw.gait.get<TorqueWaveGait>().tau_max, 0.8);
+  EXPECT_EQ(controllerTag(tw), "open_loop");
+  const auto& p3 = tw.ground.get<StaticCoulombFriction>();
   EXPECT_EQ(p3.mu_t, 0.001);
   EXPECT_EQ(p3.mu_n, 0.9);
 }

@@ -37,7 +37,7 @@ System makeSystem() {
   p.mass = {0.2};
   SinusoidGait g;
   g.omega = kOmega;
-  return System(buildSnake(p), {}, g, JointController{});
+  return System(buildSnake(p), {}, g, ComputedTorqueControl{});
 }
 
 // Fills data at time t (q, v, torques), runs the position/velocity stage.
@@ -50,14 +50,14 @@ Metrics accumulate(const System& sys, const Filler& fill, double T, std::optiona
   data.time = 0.0;
   fill(0.0, data);
   forwardKinematics(sys.model(), data);
-  MetricsAccumulator acc(sys, data, forward);
+  MetricsAccumulator acc(sys.model(), data, forward, sys.gaitPeriod());
   for (int k = 1; k <= kSteps; ++k) {
     data.time = T * k / kSteps;
     fill(data.time, data);
     forwardKinematics(sys.model(), data);
-    acc.update(data);
+    acc.update(sys.model(), data);
   }
-  return acc.finish(data);
+  return acc.finish(sys.model(), data);
 }
 
 // A straight snake at heading th0, its base moving at constant velocity u.
@@ -193,14 +193,14 @@ TEST(Metrics, RunStartingAtNonzeroTimeAveragesOverItsOwnDuration) {
   data.time = kT0;
   fill(kT0, data);
   forwardKinematics(sys.model(), data);
-  MetricsAccumulator acc(sys, data, std::nullopt);
+  MetricsAccumulator acc(sys.model(), data, std::nullopt, sys.gaitPeriod());
   for (int k = 1; k <= kSteps; ++k) {
     data.time = kT0 + kDuration * k / kSteps;
     fill(data.time, data);
     forwardKinematics(sys.model(), data);
-    acc.update(data);
+    acc.update(sys.model(), data);
   }
-  const Metrics m = acc.finish(data);
+  const Metrics m = acc.finish(sys.model(), data);
   EXPECT_NEAR(m.duration_s, kDuration, kExactTol);
   EXPECT_NEAR(m.average_speed_m_per_s, u.norm(), kExactTol);
   // 3 s is less than one period (pi s at omega = 2): no whole cycle yet
@@ -214,7 +214,7 @@ TEST(Metrics, RunStartingAtNonzeroTimeAveragesOverItsOwnDuration) {
 TEST(Metrics, SimulatedFreeTranslationInVacuum) {
   SnakeParams p;
   p.links = 6;
-  const System sys(buildSnake(p), {}, NoGait{}, JointController{});
+  const System sys(buildSnake(p), {}, NoGait{}, ComputedTorqueControl{});
   Data data = sys.makeData();
   sys.setInitialState(data, 0.0, Vec3(0.2, 0.1, 0.3), false, false);
   const Vec2 u(0.05, 0.02);

@@ -22,8 +22,7 @@ std::unique_ptr<System> demoSnake(GroundFrictionLaw law, double alpha) {
   g.alpha = alpha;
   g.K_n = 1.0;
   g.speed = 0.2;
-  JointController c;
-  c.type = JointController::Type::kComputedTorque;
+  ComputedTorqueControl c;
   c.kp = 400.0;
   c.kd = 40.0;
   return std::make_unique<System>(buildSnake(p), std::move(env), g, c);

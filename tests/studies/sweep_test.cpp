@@ -13,7 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "snakesim/io/scenario.hpp"
+#include "snakesim/scenario/scenario.hpp"
 #include "snakesim/io/writers.hpp"
 #include "snakesim/studies/sweep.hpp"
 

@@ -29,16 +29,21 @@
 #include <vector>
 
 #include "snakesim/environment/force_element.hpp"
+#include "snakesim/schema/schema.hpp"
 
 namespace snakesim {
 
 struct SeriesElasticParams {
+  static constexpr const char* kTag = "series_elastic";
   double rotor_mass = 0.02;      ///< kg, at the joint (paper 000: 0.02 kg)
   double rotor_inertia = 2.5e-7; ///< kg m^2 about the rotor axis (paper 000 leaves it out)
   double gear = 255.0;           ///< n > 0 (paper 000: 255)
   double stiffness = 5.0;        ///< K, N m/rad (paper 000 leaves it out)
   double damping = 0.0;          ///< optional spring damping, N m s/rad (paper 000: none)
 };
+
+/// Scenario keys (robot.actuators with type: series_elastic).
+void describe(Archive& a, SeriesElasticParams& p);
 
 /// Adds one rotor per joint (addRotor: mass at the joint, inertia J_r, gear n),
 /// so model.rotor_dof[j] is beta_j's dof. Throws std::invalid_argument for
@@ -73,6 +78,11 @@ class SeriesElasticSpring final : public ForceElement {
   double torque(const Model& model, const Data& data, int joint) const;
   /// Spring potential energy sum K (beta - phi)^2 / 2 (J), paper 000 eq 21.
   double potentialEnergy(const Model& model, const Data& data) const;
+  /// The sensor "spring_torque": channel j is torque(model, data, j).
+  std::vector<std::string> sensors() const override { return {"spring_torque"}; }
+  double sensorValue(const Model& model, const Data& data, int, int channel) const override {
+    return torque(model, data, channel);
+  }
 
  private:
   std::vector<double> K_, c_;

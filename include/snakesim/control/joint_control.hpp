@@ -1,44 +1,54 @@
 #pragma once
-/// Joint controllers. Which one runs is named in the scenario
-/// (controller.type), because the papers' PD (paper 001 eq 23) is an
-/// acceleration command, not a torque.
-#include "snakesim/control/adaptive_gait.hpp"
+/// Joint-space controllers: the parameter structs of computed torque
+/// (paper 001 eq 23 as an acceleration command), torque PD, open loop
+/// (paper 004 eq 14's torques) and motor-side PD (paper 000 eq 33), and
+/// their control laws as pure functions. The classes live in src/control/.
+#include "snakesim/schema/schema.hpp"
 
 namespace snakesim {
 
-struct JointController {
-  enum class Type {
-    /// paper 001 eqs 20-21, 23: u = phi*'' + k_d (phi*' - phi') + k_p (phi* - phi)
-    /// is imposed as the joint acceleration; the torque that realises it on the
-    /// floating-base chain comes from hybrid dynamics (collocated partial
-    /// feedback linearisation). With the state on the reference this is
-    /// paper 004's shape-to-motion (eq 11).
-    kComputedTorque,
-    /// Plain torque PD: tau = k_p (phi* - phi) + k_d (phi*' - phi') (N m, k_p in N m/rad).
-    kPdTorque,
-    /// Open-loop torques from the gait (paper 004 eq 14).
-    kOpenLoopTorque,
-    /// paper 000 eq 33, motor side of series elastic actuators: the
-    /// generalised force on each rotor coordinate beta_j (the output-side
-    /// torque U = n tau_m, see actuators/series_elastic.hpp) is
-    /// U = -k_p (beta - phi*) - k_d (beta' - phi*'), with the joint reference
-    /// phi* as feedforward. Needs a rotor on every joint.
-    kMotorPd,
-    /// paper 000 eqs 33-35: kMotorPd tracking the pedal wave of eq 34 whose
-    /// spatial frequencies follow the admittance of eq 35 driven by the
-    /// measured spring torques. Needs a pedal_wave gait and a
-    /// SeriesElasticSpring element. States (2 (N-1) in data.act after the
-    /// force elements'): Pi, then Pi'.
-    kAdaptivePedal,
-  };
-  Type type = Type::kComputedTorque;
-  double kp = 20.0;  ///< 1/s^2 for computed torque, N m/rad for PD torque
-  double kd = 5.0;   ///< 1/s for computed torque, N m s/rad for PD torque
-  /// Optional symmetric torque limit (N m); 0 = none.
-  double tau_limit = 0.0;
-  /// kAdaptivePedal only: paper 000 eq 35.
-  AdaptiveGaitParams adaptive;
+/// paper 001 eqs 20-21, 23: u = phi*'' + k_d (phi*' - phi') + k_p (phi* - phi)
+/// is imposed as the joint acceleration; the torque that realises it on the
+/// floating-base chain comes from hybrid dynamics (collocated partial
+/// feedback linearisation). With the state on the reference this is paper
+/// 004's shape-to-motion (eq 11).
+struct ComputedTorqueControl {
+  static constexpr const char* kTag = "computed_torque";
+  double kp = 20.0;        ///< 1/s^2 (paper 001: 20)
+  double kd = 5.0;         ///< 1/s (paper 001: 5)
+  double tau_limit = 0.0;  ///< symmetric torque limit (N m); 0 = none
 };
+
+/// Plain torque PD: tau = k_p (phi* - phi) + k_d (phi*' - phi').
+struct PdTorqueControl {
+  static constexpr const char* kTag = "pd_torque";
+  double kp = 20.0;        ///< N m/rad
+  double kd = 5.0;         ///< N m s/rad
+  double tau_limit = 0.0;  ///< N m; 0 = none
+};
+
+/// Open-loop torques from the gait (paper 004 eq 14).
+struct OpenLoopControl {
+  static constexpr const char* kTag = "open_loop";
+  double tau_limit = 0.0;  ///< N m; 0 = none
+};
+
+/// paper 000 eq 33, motor side of series elastic actuators: the generalised
+/// force on each rotor coordinate beta_j (the output-side torque U = n tau_m,
+/// see actuators/series_elastic.hpp) is U = -k_p (beta - phi*) - k_d (beta' - phi*'),
+/// with the joint reference phi* as feedforward. Needs a rotor on every joint.
+struct MotorPdControl {
+  static constexpr const char* kTag = "motor_pd";
+  double kp = 20.0;        ///< N m/rad on the output side (paper 000: 30)
+  double kd = 5.0;         ///< N m s/rad (paper 000: 15)
+  double tau_limit = 0.0;  ///< N m; 0 = none
+};
+
+/// Scenario keys (schema/schema.hpp).
+void describe(Archive& a, ComputedTorqueControl& c);
+void describe(Archive& a, PdTorqueControl& c);
+void describe(Archive& a, OpenLoopControl& c);
+void describe(Archive& a, MotorPdControl& c);
 
 /// paper 001 eq 23: the commanded joint acceleration.
 inline double pdAccelerationCommand(double phi_ref, double phi_dot_ref, double phi_ddot_ref, double phi,

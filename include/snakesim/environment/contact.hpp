@@ -34,8 +34,11 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "snakesim/environment/force_element.hpp"
 #include "snakesim/environment/terrain.hpp"
+#include "snakesim/schema/schema.hpp"
 
 namespace snakesim {
 
@@ -48,6 +51,26 @@ struct ContactParams {
   double radius = 0.0;     ///< m, link radius (exact mode needs > 0 for corners)
   Mode mode = Mode::kPoints2N1;
 };
+
+/// paper 000 eqs 29-30 keys (environment.terrain.contact).
+void describe(Archive& a, ContactParams& p);
+
+/// environment.terrain of a scenario: flat ground, a stair or step block,
+/// any closed polygons, and the contact law (paper 000 sec. 2.3, Fig. 10).
+struct TerrainSpec {
+  bool enabled = false;              ///< environment.terrain given
+  bool flat_ground = true;           ///< ground: flat | none
+  double ground_height = 0.0;        ///< m
+  struct Stair { double x0 = 0.0, height = 0.06, width = 0.11; };  ///< paper 000: 6 cm x 11 cm
+  struct Step { double x0 = 0.0, height = 0.05; };
+  std::optional<Stair> stair;
+  std::optional<Step> step;
+  std::vector<std::vector<Vec2>> polygons;  ///< extra polygons (closed, validated)
+  ContactParams contact;
+};
+void describe(Archive& a, TerrainSpec& t);
+/// Every polygon of the terrain: the ground, the stair, the step, then the extra ones.
+std::vector<std::vector<Vec2>> terrainPolygons(const TerrainSpec& t);
 
 /// One active contact, world coordinates. Filled by findContacts (no default
 /// initialisers, so a ContactSet on the stack costs nothing to make).

@@ -28,6 +28,25 @@ class ForceElement {
   /// Values of those columns at data's state (forward() evaluated there).
   virtual void outputValues(const Model& /*model*/, const Data& /*data*/, int /*act_offset*/,
                             std::vector<double>& /*out*/) const {}
+  /// Named sensor outputs a controller may read, e.g. "spring_torque" (one
+  /// channel per joint, N m). A controller finds them by name, never by the
+  /// element's type.
+  virtual std::vector<std::string> sensors() const { return {}; }
+  /// Channel `channel` of sensor `sensor` (an index into sensors()) at data's
+  /// state. Allocates nothing.
+  virtual double sensorValue(const Model& /*model*/, const Data& /*data*/, int /*sensor*/, int /*channel*/) const {
+    return 0.0;
+  }
+};
+
+/// A sensor found by name among a System's force elements.
+struct SensorRef {
+  const ForceElement* element = nullptr;
+  int sensor = -1;
+  explicit operator bool() const { return element != nullptr; }
+  double read(const Model& model, const Data& data, int channel) const {
+    return element->sensorValue(model, data, sensor, channel);
+  }
 };
 
 }  // namespace snakesim

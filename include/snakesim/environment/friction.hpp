@@ -3,12 +3,14 @@
 /// at its centre of mass. Pure functions: local kinematics and a parameter
 /// struct in, a force out (STYLE.md sec. 3). N is the normal load (m g on
 /// flat horizontal ground).
-#include "snakesim/dynamics/spatial.hpp"
+#include "snakesim/schema/schema.hpp"
+#include "snakesim/spatial/spatial.hpp"
 
 namespace snakesim {
 
 /// Anisotropic viscous friction, coefficients per unit mass (1/s).
 struct ViscousFriction {
+  static constexpr const char* kTag = "viscous";
   double c_t = 1.0;  ///< tangential, paper 002: C_t = 1
   double c_n = 5.5;  ///< normal, paper 002: C_n = 5.5
 };
@@ -22,6 +24,7 @@ struct ViscousFriction {
 /// with mu_t = mu_n it is isotropic Coulomb friction, |f| <= mu N, opposite
 /// to v; along either axis alone both forms agree.
 struct CoulombFriction {
+  static constexpr const char* kTag = "coulomb";
   double mu_t = 0.01;  ///< tangential coefficient
   double mu_n = 0.55;  ///< normal coefficient
   double v_c = 1e-3;   ///< m/s; below it the force is linear in v (paper 002 eq 15)
@@ -36,12 +39,19 @@ struct CoulombFriction {
 /// dynamic Coulomb in that direction. The sign is regularised linearly
 /// below v_reg (as paper 002 eq 15) so the law is continuous in v.
 struct StaticCoulombFriction {
+  static constexpr const char* kTag = "coulomb_static";
   double mu_t = 0.001, mu_n = 0.5;  ///< dynamic coefficients (paper 004 case one)
   double f_s_t = 5.0, f_s_n = 0.0;  ///< maximum static forces, N
   double l_t = 1e-5, l_n = 0.0;     ///< displacement at which static turns dynamic, m
   double c_s_t = 0.0, c_s_n = 0.0;  ///< damping of the elastic static phase, N s/m (paper: none)
   double v_reg = 1e-3;              ///< m/s, regularisation of sign(v) while sliding
 };
+
+/// Scenario keys of each law (environment.ground; schema/schema.hpp).
+/// `isotropic` sets the tangential and normal coefficient at once.
+void describe(Archive& a, ViscousFriction& p);
+void describe(Archive& a, CoulombFriction& p);
+void describe(Archive& a, StaticCoulombFriction& p);
 
 /// paper 002 eq 16: f_e = -m C_e v_e. v_L: CoM velocity in link axes (m/s),
 /// m: link mass (kg). Returns N in link axes.

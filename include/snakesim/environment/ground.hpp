@@ -1,10 +1,14 @@
 #pragma once
 /// Ground friction on every link of the snake (horizontal plane): normal load
 /// m g per link, friction in the link's tangential and normal axes at the CoM.
+#include <any>
+#include <functional>
+#include <memory>
 #include <variant>
 
 #include "snakesim/environment/force_element.hpp"
 #include "snakesim/environment/friction.hpp"
+#include "snakesim/schema/registry.hpp"
 
 namespace snakesim {
 
@@ -25,5 +29,33 @@ class GroundFriction final : public ForceElement {
  private:
   GroundFrictionLaw law_;
 };
+
+/// No ground friction (environment.ground.model: none).
+struct NoGround {
+  static constexpr const char* kTag = "none";
+};
+void describe(Archive& a, NoGround& p);
+
+/// A registered ground model: its keys and the force element it adds
+/// (nullptr for none). Ground friction acts on a horizontal plane.
+struct GroundEntry : RegistryEntryBase {
+  std::function<std::unique_ptr<ForceElement>(const std::any& params)> build;
+};
+
+/// The ground models by tag (src/environment/registry.cpp, one line each).
+Registry<GroundEntry>& groundRegistry();
+
+/// Makes the entry of friction law P (P::kTag, describe) acting through GroundFriction.
+template <class P>
+GroundEntry makeGroundEntry(std::string meaning) {
+  GroundEntry e;
+  e.tag = P::kTag;
+  e.meaning = std::move(meaning);
+  describeWith<P>(e);
+  e.build = [](const std::any& p) -> std::unique_ptr<ForceElement> {
+    return std::make_unique<GroundFriction>(std::any_cast<const P&>(p));
+  };
+  return e;
+}
 
 }  // namespace snakesim

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "snakesim/environment/force_element.hpp"
+#include "snakesim/schema/schema.hpp"
 
 namespace snakesim {
 
@@ -61,6 +62,12 @@ struct FluidGeometry {
 /// std::invalid_argument naming the field if a size or rho is <= 0 or a
 /// coefficient is < 0.
 HydroCoefficients hydroCoefficientsFromGeometry(const FluidGeometry& g);
+
+/// Scenario keys of the coefficients (environment.water, model full) and of
+/// the geometry they can be computed from (environment.water.geometry; the
+/// half length comes from the links, not a key).
+void describe(Archive& a, HydroCoefficients& c);
+void describe(Archive& a, FluidGeometry& g);
 
 /// Throws std::invalid_argument naming the first negative coefficient.
 void validateHydroCoefficients(const HydroCoefficients& c);

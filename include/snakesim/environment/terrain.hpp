@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "snakesim/dynamics/spatial.hpp"
+#include "snakesim/spatial/spatial.hpp"
 
 namespace snakesim {
 

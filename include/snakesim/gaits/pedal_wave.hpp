@@ -9,10 +9,12 @@
 #include <vector>
 
 #include "snakesim/model/data.hpp"
+#include "snakesim/schema/schema.hpp"
 
 namespace snakesim {
 
 struct PedalWaveGait {
+  static constexpr const char* kTag = "pedal_wave";
   double A_p = 0.7853981633974483;    ///< amplitude (rad), paper 000: pi/4
   double omega = 3.141592653589793;   ///< temporal frequency (rad/s), paper 000: pi
   double eta = -1.3823007675795091;   ///< spatial frequency (rad), paper 000: -2.2 pi / 5
@@ -33,5 +35,8 @@ void pedalWaveReference(const PedalWaveGait& g, int njoint, double t, const doub
 
 /// 2 pi / omega (s).
 std::optional<double> gaitPeriod(const PedalWaveGait& g);
+
+/// Scenario keys of the pedal wave gait.
+void describe(Archive& a, PedalWaveGait& g);
 
 }  // namespace snakesim

@@ -1,12 +1,13 @@
 #pragma once
 /// Integrators behind one interface. The state is (q, v, act) in a Data; the
-/// right-hand side is System::forward.
+/// right-hand side is OdeSystem::forward.
 #include <memory>
 #include <string>
 
 #include <Eigen/Core>
 
-#include "snakesim/sim/system.hpp"
+#include "snakesim/schema/schema.hpp"
+#include "snakesim/system/ode_system.hpp"
 
 namespace snakesim {
 
@@ -23,13 +24,16 @@ struct IntegratorParams {
 
 std::string integratorName(IntegratorParams::Type type);
 
+/// Scenario keys (the `integrator` map).
+void describe(Archive& a, IntegratorParams& p);
+
 class Integrator {
  public:
   virtual ~Integrator() = default;
   /// Advances data by at most dt_max (s) and returns the step taken (s). A
   /// fixed-step method takes min(dt, dt_max). data.qacc etc. are left at the
   /// last stage evaluated. Allocates nothing.
-  virtual double step(const System& system, Data& data, double dt_max) = 0;
+  virtual double step(const OdeSystem& system, Data& data, double dt_max) = 0;
   /// Right-hand side evaluations so far.
   long evaluations() const { return evaluations_; }
   /// Steps rejected by error control so far (adaptive methods).
@@ -41,6 +45,6 @@ class Integrator {
 };
 
 /// Creates an integrator with its workspace sized for `system`.
-std::unique_ptr<Integrator> makeIntegrator(const IntegratorParams& params, const System& system);
+std::unique_ptr<Integrator> makeIntegrator(const IntegratorParams& params, const OdeSystem& system);
 
 }  // namespace snakesim

@@ -21,8 +21,8 @@ namespace snakesim {
 /// the solver catches exceptions and reports them as an RHS failure.
 using OdeRhs = std::function<void(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot)>;
 
-/// A SUNDIALS solver on a plain ODE, for models that are not a System (the
-/// control-oriented model of paper 001) and behind the Integrator subclasses.
+/// A SUNDIALS solver on a plain ODE (x as one vector), used behind the
+/// Integrator subclasses and by tests on closed-form ODEs.
 class StiffOdeSolver {
  public:
   enum class Method { kTrBdf2, kBdf };
@@ -50,11 +50,11 @@ class StiffOdeSolver {
   std::unique_ptr<Impl> impl_;
 };
 
-/// The Integrator for a System (created by makeIntegrator for
+/// The Integrator for an OdeSystem (created by makeIntegrator for
 /// IntegratorParams::Type::kTrBdf2 and kBdf). step(): one internal SUNDIALS
 /// step, not beyond dt_max; on exit data holds the state and forward()'s
 /// outputs at the returned time. A state changed by the caller between
 /// steps restarts the solver.
-std::unique_ptr<Integrator> makeSundialsIntegrator(const IntegratorParams& params, const System& system);
+std::unique_ptr<Integrator> makeSundialsIntegrator(const IntegratorParams& params, const OdeSystem& system);
 
 }  // namespace snakesim

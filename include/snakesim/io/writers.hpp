@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "snakesim/io/scenario.hpp"
+#include "snakesim/scenario/scenario.hpp"
 #include "snakesim/sim/simulate.hpp"
 
 namespace snakesim {
@@ -38,7 +38,9 @@ nlohmann::ordered_json metricsJson(const Metrics& metrics);
 
 /// The metrics that are numbers, in summary.json's order (the metric columns
 /// of a sweep's results.csv). An absent optional is NaN.
-std::vector<std::pair<std::string, double>> numericMetrics(const Metrics& metrics);
+inline std::vector<std::pair<std::string, double>> numericMetrics(const Metrics& metrics) {
+  return metricValues(metrics);
+}
 
 /// The resolved scenario as JSON: numbers as numbers, the rest as text.
 nlohmann::ordered_json scenarioJson(const Scenario& scenario);

@@ -1,9 +1,15 @@
 #pragma once
 /// Locomotion metrics accumulated along a run, on every integrator step (not
-/// the decimated output), by the trapezoidal rule.
+/// the decimated output), by the trapezoidal rule. The accumulator takes
+/// what it measures (a LocomotionSample per step, the gait period), not the
+/// system: the multibody sample comes from (model, data), the
+/// control-oriented model makes its own.
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
-#include "snakesim/sim/system.hpp"
+#include "snakesim/model/data.hpp"
 
 namespace snakesim {
 
@@ -41,23 +47,52 @@ struct Metrics {
   double locomotive_efficiency = 0.0;
 };
 
+/// The metrics as (name with SI unit, value) pairs, in summary.json's order:
+/// the one list summary.json and a sweep's results.csv are written from. An
+/// absent optional is NaN; gait_cycles is a count.
+std::vector<std::pair<std::string, double>> metricValues(const Metrics& metrics);
+
+/// What the metrics integrate at one instant.
+struct LocomotionSample {
+  Vec2 com = Vec2::Zero();  ///< centre of mass (m)
+  double power_abs = 0.0;   ///< sum_i |u_i phi_i'| (W), paper 001 eq 27 integrand
+  double power_net = 0.0;   ///< sum_i u_i phi_i' (W)
+  double tau_sq = 0.0;      ///< sum_i u_i^2 (N^2 m^2), paper 004 eq 13
+  double slip = 0.0;        ///< mean over links of |v_normal| at the CoM (m/s)
+};
+
+/// The sample of a multibody chain at data's state (stage outputs of
+/// forward(): qfrc_actuator holds the torques). Actuator power on the dof
+/// each actuator drives (the rotor of a series elastic actuator, else the joint).
+LocomotionSample locomotionSample(const Model& model, const Data& data);
+
+/// The tail-to-head direction of the chain: from the tail end of link 1 to
+/// the head tip (unit vector; x if they coincide). Needs forwardKinematics.
+Vec2 tailToHead(const Model& model, const Data& data);
+
 class MetricsAccumulator {
  public:
-  /// forward: unit direction; empty = the initial tail-to-head direction.
-  MetricsAccumulator(const System& system, const Data& data0, std::optional<Vec2> forward);
-  /// Call after every accepted step with forward() evaluated at data's state
-  /// (so data.qfrc_actuator holds the torques at that state).
-  void update(const Data& data);
-  Metrics finish(const Data& data) const;
+  /// s0: the sample at the start time t0; forward: unit direction; period:
+  /// the gait's, for the whole-cycle power.
+  MetricsAccumulator(const LocomotionSample& s0, double t0, const Vec2& forward, std::optional<double> period);
+  /// The multibody form: s0 = locomotionSample(model, data0); forward empty =
+  /// tailToHead at data0.
+  MetricsAccumulator(const Model& model, const Data& data0, std::optional<Vec2> forward, std::optional<double> period);
+  /// Call after every accepted step with the sample at its end time t.
+  void update(double t, const LocomotionSample& s);
+  void update(const Model& model, const Data& data) { update(data.time, locomotionSample(model, data)); }
+  /// The metrics at time t with the sample there; weight m g (N) for the cost of transport.
+  Metrics finish(double t, const LocomotionSample& s, double weight) const;
+  Metrics finish(const Model& model, const Data& data) const {
+    return finish(data.time, locomotionSample(model, data), model.totalMass() * model.g);
+  }
+  const Vec2& forwardDirection() const { return m_.forward_direction; }
 
  private:
-  struct Sample { double power_abs, power_net, tau_sq, slip; };
-  Sample sample(const Data& data) const;
-  const System& system_;
   Metrics m_;
   double t0_ = 0.0;      ///< start of the run (s)
   double t_prev_ = 0.0;
-  Sample prev_{};
+  LocomotionSample prev_{};
   double e_abs_ = 0.0, e_net_ = 0.0, tau_sq_int_ = 0.0, slip_int_ = 0.0;
   std::optional<double> period_;
   double cycle_energy_ = 0.0, cycle_time_ = 0.0;  ///< energy and time (since t0) at the last whole cycle

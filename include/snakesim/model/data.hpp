@@ -18,7 +18,12 @@ struct JointReference {
 };
 
 struct Data {
+  /// Sized for a compiled model: every array, act included (model.na).
   explicit Data(const Model& model);
+  /// A state without bodies, for an ODE system that is not a multibody tree
+  /// (paper 001's control-oriented model): q, v, qacc, qfrc_actuator (nv),
+  /// act, act_dot (na) and the joint references (njoint).
+  Data(int nv, int na, int njoint);
 
   // ---- state ---------------------------------------------------------------
   double time = 0.0;
@@ -52,12 +57,17 @@ struct Data {
   /// (nv) hybrid dynamics: 1 where the dof's acceleration is prescribed.
   std::vector<char> prescribed;
   JointReference ref;                ///< gait reference at data.time
+  JointReference ref_ctl;            ///< the controller's own (adapted) reference, if it keeps one
   Eigen::VectorXd qacc_cmd;          ///< (nv) commanded accelerations (hybrid solve)
   Eigen::VectorXd tau_hybrid;        ///< (nv) generalised forces from the hybrid solve
 
-  /// Sizes the act vectors (force-law and controller states). Called when a
-  /// System is assembled, never inside a step.
+  /// Sizes the act vectors (force-law and controller states) for a force
+  /// element used on its own, outside a System. Never inside a step.
   void resizeAct(int na);
 };
+
+/// Throws std::invalid_argument naming the first array whose size does not
+/// match the model (Pinocchio's model.check(data)).
+void check(const Model& model, const Data& data);
 
 }  // namespace snakesim

@@ -12,7 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "snakesim/dynamics/spatial.hpp"
+#include "snakesim/schema/schema.hpp"
+#include "snakesim/spatial/spatial.hpp"
 
 namespace snakesim {
 
@@ -63,6 +64,10 @@ struct Model {
   /// Gravity in the plane of motion (m/s^2): zero for a horizontal plane.
   Vec2 gravity = Vec2::Zero();
 
+  // ---- sizes set when a System compiles the model --------------------------
+  /// Number of first-order states (force laws, then the controller) in data.act.
+  int na = 0;
+
   int njoint() const { return nlink - 1; }
   /// The dof that the actuator of joint i drives: its rotor (series elastic
   /// actuator) where it has one, else the joint itself.
@@ -85,6 +90,9 @@ struct SnakeParams {
   Plane plane = Plane::kHorizontal;
   double g = 9.81;
 };
+
+/// Scenario keys of the chain (the `robot` map, besides `actuators`).
+void describe(Archive& a, SnakeParams& p);
 
 /// Builds the chain: tail link first (its proximal end is the base point),
 /// joint i at the distal end of link i. Throws std::invalid_argument on

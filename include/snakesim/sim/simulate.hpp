@@ -1,6 +1,7 @@
 #pragma once
-/// Runs a System over time with an integrator, records a decimated
-/// trajectory, accumulates metrics and stops at once on divergence.
+/// Runs an OdeSystem (the multibody System or paper 001's control-oriented
+/// model) over time with an integrator, records a decimated trajectory,
+/// accumulates metrics and stops at once on divergence: the one run loop.
 #include <functional>
 #include <optional>
 #include <string>
@@ -8,14 +9,11 @@
 
 #include "snakesim/integrators/integrator.hpp"
 #include "snakesim/metrics/metrics.hpp"
+#include "snakesim/scenario/run_options.hpp"
+#include "snakesim/system/ode_system.hpp"
+#include "snakesim/system/system.hpp"
 
 namespace snakesim {
-
-struct RunOptions {
-  double duration = 10.0;            ///< s
-  double output_rate = 100.0;        ///< rows per second of simulated time (Hz); 0 = every step
-  std::optional<Vec2> forward;       ///< forward direction; empty = initial tail-to-head
-};
 
 /// A table of named columns, row-major.
 struct Table {
@@ -38,18 +36,15 @@ struct RunResult {
   double wall_time_s = 0.0;
 };
 
-/// Columns of the trajectory: time; base pose x, y, heading; CoM x, y, vx, vy;
-/// phi_i, phi_dot_i, tau_i per joint; phi_ref_i; kinetic and potential energy.
-std::vector<std::string> trajectoryColumns(const System& system);
-/// The columns every model writes (docs/output_formats.md) for njoint joints,
-/// before any force element's own columns.
-std::vector<std::string> standardTrajectoryColumns(int njoint);
+/// Columns of the trajectory (system.trajectoryColumns(); the standard ones
+/// are in system/ode_system.hpp).
+inline std::vector<std::string> trajectoryColumns(const OdeSystem& system) { return system.trajectoryColumns(); }
 
 /// Simulates from `data` (initial state set by the caller). progress, if set,
 /// is called now and then with the fraction done. Divergence (NaN/Inf in the
 /// state) stops at once with result.completed = false and a message naming
 /// the time and the first bad quantity; the rows so far are kept.
-RunResult simulate(const System& system, Data& data, const IntegratorParams& integrator,
+RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& integrator,
                    const RunOptions& options, const std::function<void(double)>& progress = {});
 
 }  // namespace snakesim

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "snakesim/io/scenario.hpp"
+#include "snakesim/scenario/scenario.hpp"
 #include "snakesim/metrics/metrics.hpp"
 #include "snakesim/sim/simulate.hpp"
 

@@ -8,6 +8,7 @@
 
 #include "snakesim/environment/ground.hpp"
 #include "snakesim/integrators/integrator.hpp"
+#include "snakesim/system/system.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -24,15 +25,13 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace snakesim {
 namespace {
 
-long allocationsDuringSteps(IntegratorParams::Type type, GroundFrictionLaw law, JointController::Type ctrl,
-                            Gait gait) {
+long allocationsDuringSteps(IntegratorParams::Type type, GroundFrictionLaw law, const ComponentSpec& ctrl,
+                            const ComponentSpec& gait) {
   SnakeParams p;
   p.links = 8;
   std::vector<std::unique_ptr<ForceElement>> env;
   env.push_back(std::make_unique<GroundFriction>(law));
-  JointController c;
-  c.type = ctrl;
-  const System sys(buildSnake(p), std::move(env), gait, c);
+  const System sys(buildSnake(p), std::move(env), gait, ctrl);
   Data data = sys.makeData();
   sys.setInitialState(data, 0.0, Vec3::Zero(), true, true);
   IntegratorParams ip;
@@ -48,12 +47,11 @@ long allocationsDuringSteps(IntegratorParams::Type type, GroundFrictionLaw law, 
 
 TEST(NoAllocation, StepsAllocateNothing) {
   using T = IntegratorParams::Type;
-  using C = JointController::Type;
   for (T t : {T::kRK4, T::kSemiImplicitEuler, T::kDormandPrince}) {
-    EXPECT_EQ(allocationsDuringSteps(t, CoulombFriction{}, C::kComputedTorque, SerpenoidGait{}), 0)
+    EXPECT_EQ(allocationsDuringSteps(t, CoulombFriction{}, ComputedTorqueControl{}, SerpenoidGait{}), 0)
         << integratorName(t);
-    EXPECT_EQ(allocationsDuringSteps(t, ViscousFriction{}, C::kPdTorque, SinusoidGait{}), 0) << integratorName(t);
-    EXPECT_EQ(allocationsDuringSteps(t, StaticCoulombFriction{}, C::kOpenLoopTorque, TorqueWaveGait{}), 0)
+    EXPECT_EQ(allocationsDuringSteps(t, ViscousFriction{}, PdTorqueControl{}, SinusoidGait{}), 0) << integratorName(t);
+    EXPECT_EQ(allocationsDuringSteps(t, StaticCoulombFriction{}, OpenLoopControl{}, TorqueWaveGait{}), 0)
         << integratorName(t);
   }
 }

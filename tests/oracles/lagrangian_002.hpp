@@ -28,7 +28,7 @@
 
 #include <Eigen/Core>
 
-#include "snakesim/dynamics/spatial.hpp"
+#include "snakesim/spatial/spatial.hpp"
 #include "snakesim/model/model.hpp"
 
 namespace snakesim {

@@ -1,5 +1,5 @@
 // The control-oriented model of paper 001 (eqs 14-21) under eq 20-23.
-#include "snakesim/dynamics/control_oriented_001.hpp"
+#include "snakesim/system/control_oriented_001.hpp"
 
 #include <cmath>
 #include <random>
@@ -7,11 +7,22 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "snakesim/sim/simulate.hpp"
+
 namespace snakesim {
 namespace {
 
 constexpr double kRoundOff = 1e-10;     // residual of two exact computations
 constexpr double kTrackingTol = 1e-8;   // RK4 at 1e-3 s against the closed form
+
+// The model run as an ODE system by the one simulate().
+RunResult simulateControlOriented(const ControlOrientedModel& model, const ControlOrientedRun& run,
+                                  const IntegratorParams& ip, const RunOptions& ro) {
+  const ControlOrientedSystem sys(model.params(), run);
+  Data d = sys.makeData();
+  sys.setInitialState(d);
+  return simulate(sys, d, ip, ro);
+}
 
 ControlOrientedParams paperParams(int N) {
   ControlOrientedParams p;  // defaults are paper 001's control-oriented values

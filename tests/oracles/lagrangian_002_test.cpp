@@ -11,7 +11,7 @@
 #include "snakesim/dynamics/aba.hpp"
 #include "snakesim/dynamics/crba.hpp"
 #include "snakesim/dynamics/kinematics.hpp"
-#include "snakesim/dynamics/lagrangian_002.hpp"
+#include "oracles/lagrangian_002.hpp"
 #include "snakesim/dynamics/rnea.hpp"
 #include "snakesim/environment/ground.hpp"
 #include "test_util.hpp"

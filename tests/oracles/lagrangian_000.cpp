@@ -1,4 +1,4 @@
-#include "snakesim/dynamics/lagrangian_000.hpp"
+#include "oracles/lagrangian_000.hpp"
 
 #include <cmath>
 #include <stdexcept>

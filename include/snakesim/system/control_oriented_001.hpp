@@ -19,14 +19,15 @@
 /// system N m v_t' = e^T f_t, N m v_n' = e^T f_n reproduces eqs 19g-19h
 /// term by term (the extraction garbled eq 19h's left side), and the
 /// per-link normal balance reproduces eq 19e.
-#include <functional>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "snakesim/control/joint_control.hpp"
 #include "snakesim/gaits/gait.hpp"
-#include "snakesim/sim/simulate.hpp"
+#include "snakesim/system/ode_system.hpp"
 
 namespace snakesim {
 
@@ -46,6 +47,10 @@ struct ControlOrientedParams {
   double gait_scale = 1.0;
   double g = 9.81;         ///< for the cost of transport only (m/s^2)
 };
+
+/// Scenario keys (environment.water for model control_oriented); links, l,
+/// m come from the robot, gait_scale defaults to l.
+void describe(Archive& a, ControlOrientedParams& p);
 
 /// The model with its constant matrices (A, D, D_bar = D^T (D D^T)^-1, ...).
 class ControlOrientedModel {
@@ -90,27 +95,52 @@ class ControlOrientedModel {
 
 /// A run of the control-oriented model.
 struct ControlOrientedRun {
-  SinusoidGait gait;              ///< eq 22 (alpha etc. as phi*; scaled by gait_scale)
-  JointController controller;     ///< kp, kd of eq 23 (type ignored: always eq 20-21)
+  SinusoidGait gait;                 ///< eq 22 (alpha etc. as phi*; scaled by gait_scale)
+  ComputedTorqueControl controller;  ///< kp, kd of eq 23 (always eqs 20-21)
   Vec3 initial_pose = Vec3::Zero();  ///< p_x, p_y (m), theta (rad)
   bool joints_on_reference = true;   ///< start on phi*(0), phi*'(0); else straight at rest
 };
 
 /// Trajectory columns of the control-oriented model: those of
-/// trajectoryColumns() (base = the CoM, heading = theta; phi_i are the
-/// model's linear joint coordinates in m although named _rad; tau_i are the
-/// actuator forces u_i of eq 20 in N although named _Nm; kinetic energy of
-/// the link translations incl. added mass; potential energy 0), then
+/// standardTrajectoryColumns() (base = the CoM, heading = theta; phi_i are
+/// the model's linear joint coordinates in m although named _rad; tau_i are
+/// the actuator forces u_i of eq 20 in N although named _Nm; kinetic energy
+/// of the link translations incl. added mass; potential energy 0), then
 /// v_t_m_per_s, v_n_m_per_s, v_theta_rad_per_s.
 std::vector<std::string> controlOrientedColumns(const ControlOrientedModel& model);
 
-/// Integrates the model with RK4, semi-implicit Euler (explicit Euler here:
-/// no second-order structure is used), Dormand-Prince or SUNDIALS
-/// TR-BDF2/BDF, and fills the same RunResult and Metrics as simulate():
-/// average velocity (eq 24), power sum |u_i v_phi,i| (eqs 27-28, over the
-/// run and over whole gait cycles), cost of transport with mass N m.
-RunResult simulateControlOriented(const ControlOrientedModel& model, const ControlOrientedRun& run,
-                                  const IntegratorParams& integrator, const RunOptions& options,
-                                  const std::function<void(double)>& progress = {});
+/// The closed loop (gait eq 22, PD command eq 23, rates eqs 19-21) as an ODE
+/// system that simulate() runs with the shared integrators and metrics.
+/// Its state in a Data: q = (phi (N-1), theta, p_x, p_y) and
+/// v = (v_phi (N-1), v_theta, V_x, V_y), with the CoM velocity in world axes
+/// (V_x, V_y) = R(theta) (v_t, v_n), so that q' = v holds as the integrators
+/// assume; the rates of (v_t, v_n) of eqs 19g-19h map to (V_x, V_y)' by the
+/// product rule. Metrics: power sum |u_i v_phi,i| (eqs 27-28), slip from
+/// the link normal velocities, cost of transport with weight N m g.
+class ControlOrientedSystem final : public OdeSystem {
+ public:
+  ControlOrientedSystem(const ControlOrientedParams& params, const ControlOrientedRun& run);
+  const ControlOrientedModel& model() const { return model_; }
+  /// The state of eq 18 from a Data (x = (phi, theta, p_x, p_y, v_phi, v_theta, v_t, v_n)).
+  Eigen::VectorXd stateOf(const Data& data) const;
+  /// The initial state of the run at t = 0 (on the reference or straight, at rest).
+  void setInitialState(Data& data) const;
+
+  int nv() const override { return model_.N() + 2; }
+  int na() const override { return 0; }
+  Data makeData() const override;
+  void forward(Data& data) const override;
+  std::vector<std::string> trajectoryColumns() const override { return controlOrientedColumns(model_); }
+  void appendRow(const Data& data, const Vec2& forward, std::vector<double>& out) const override;
+  std::string firstBadQuantity(const Data& data) const override;
+  LocomotionSample sample(const Data& data) const override;
+  Vec2 initialForward(const Data& data) const override;
+  std::optional<double> gaitPeriod() const override { return snakesim::gaitPeriod(run_.gait); }
+  double weight() const override { return model_.N() * model_.params().m * model_.params().g; }
+
+ private:
+  ControlOrientedModel model_;
+  ControlOrientedRun run_;
+};
 
 }  // namespace snakesim

@@ -7,7 +7,7 @@
 #include "snakesim/actuators/series_elastic.hpp"
 #include "snakesim/dynamics/crba.hpp"
 #include "snakesim/dynamics/kinematics.hpp"
-#include "snakesim/dynamics/lagrangian_000.hpp"
+#include "oracles/lagrangian_000.hpp"
 #include "snakesim/dynamics/rnea.hpp"
 
 namespace snakesim {

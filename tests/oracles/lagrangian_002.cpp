@@ -59,7 +59,7 @@
 //   on it have generalised force Q = sum_i J_i^T f_i + n_i e_theta_i; eq 13
 //   carries it on the left, F = -Q.
 // ---------------------------------------------------------------------------
-#include "snakesim/dynamics/lagrangian_002.hpp"
+#include "oracles/lagrangian_002.hpp"
 
 #include <cmath>
 #include <stdexcept>

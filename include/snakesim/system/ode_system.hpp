@@ -1,0 +1,53 @@
+#pragma once
+/// The ODE interface the integrators and simulate() see. A system's state is
+/// (q, v, act) in a Data, with q' = v; forward() evaluates the right-hand
+/// side (writes data.qacc and data.act_dot) and the stage outputs the
+/// trajectory and metrics read. Two systems implement it: the multibody
+/// System (system/system.hpp) and paper 001's control-oriented swimmer
+/// (system/control_oriented_001.hpp).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "snakesim/metrics/metrics.hpp"
+#include "snakesim/model/data.hpp"
+
+namespace snakesim {
+
+/// The columns every system writes first (docs/output_formats.md) for
+/// njoint joints: time; base pose x, y, heading; CoM x, y, vx, vy; forward
+/// velocity; phi_i, phi_dot_i, tau_i, phi_ref_i per joint; actuator power;
+/// kinetic and potential energy.
+std::vector<std::string> standardTrajectoryColumns(int njoint);
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  /// Number of positions = velocities (q' = v).
+  virtual int nv() const = 0;
+  /// Number of first-order states (force laws, controllers).
+  virtual int na() const = 0;
+  /// A Data sized for this system. Allocates: call outside steps.
+  virtual Data makeData() const = 0;
+  /// Right-hand side at data.time, q, v, act: writes data.qacc, data.act_dot
+  /// and the stage outputs. Allocates nothing.
+  virtual void forward(Data& data) const = 0;
+
+  // ---- what simulate() records --------------------------------------------
+  /// Columns of one trajectory row (docs/output_formats.md).
+  virtual std::vector<std::string> trajectoryColumns() const = 0;
+  /// Appends one row at data's state (forward() evaluated there).
+  virtual void appendRow(const Data& data, const Vec2& forward, std::vector<double>& out) const = 0;
+  /// The first non-finite state entry, named, or "" when all are finite.
+  virtual std::string firstBadQuantity(const Data& data) const = 0;
+  /// What the metrics integrate, at data's state (forward() evaluated there).
+  virtual LocomotionSample sample(const Data& data) const = 0;
+  /// The initial forward direction of the metrics (unit vector).
+  virtual Vec2 initialForward(const Data& data) const = 0;
+  /// The gait's period, if any (s).
+  virtual std::optional<double> gaitPeriod() const = 0;
+  /// Total weight m g (N), for the cost of transport.
+  virtual double weight() const = 0;
+};
+
+}  // namespace snakesim

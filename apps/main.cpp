@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "snakesim/io/mjcf.hpp"
 #include "snakesim/io/scenario.hpp"
 #include "snakesim/io/writers.hpp"
 #include "snakesim/studies/sweep.hpp"
@@ -134,6 +135,23 @@ int cmdSweep(const std::string& file, const std::vector<std::string>& grids, con
   return kExitOk;
 }
 
+// The robot as MuJoCo MJCF (io/mjcf.hpp); what MuJoCo cannot express goes to
+// stderr as well as into the file's top comment.
+int cmdExportMjcf(const std::string& file, const std::vector<std::string>& sets, const std::string& out) {
+  const Scenario sc = loadScenario(file, parseOverrides(sets));
+  const MjcfExport ex = exportMjcf(sc);
+  try {
+    saveMjcf(ex, out);
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "snakesim: error: -o: {}\n", e.what());
+    return kExitBadInput;
+  }
+  for (const auto& u : ex.unsupported) fmt::print(stderr, "snakesim: not in the MJCF: {}\n", u);
+  fmt::print("wrote {} (MuJoCo MJCF of {}; {} features MuJoCo cannot express are listed at its top)\n", out, sc.name,
+             ex.unsupported.size());
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -176,6 +194,14 @@ int main(int argc, char** argv) {
   validate->add_option("scenario", file, "scenario file (YAML)")->required();
   add_sets(validate);
 
+  CLI::App* export_cmd = app.add_subcommand("export", "write the scenario's robot in another simulator's format");
+  export_cmd->require_subcommand(1);
+  CLI::App* export_mjcf = export_cmd->add_subcommand(
+      "mjcf", "MuJoCo MJCF (docs/mjcf.md); what MuJoCo cannot express is listed on stderr and in the file");
+  export_mjcf->add_option("scenario", file, "scenario file (YAML)")->required();
+  export_mjcf->add_option("-o,--out", out, "output file, e.g. robot.xml")->required();
+  add_sets(export_mjcf);
+
   std::string report_dir;
   CLI::App* report_cmd = app.add_subcommand("report", "write DIR/report.html for a run or sweep folder");
   report_cmd->add_option("dir", report_dir, "a run or sweep output folder")->required();
@@ -192,6 +218,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return cmdRun(file, sets, out, with_report);
     if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report);
     if (validate->parsed()) return cmdValidate(file, sets);
+    if (export_mjcf->parsed()) return cmdExportMjcf(file, sets, out);
     if (report_cmd->parsed()) {
       report(report_dir);
       return kExitOk;

@@ -89,8 +89,7 @@ struct Pair {
         integrator(makeIntegrator(integratorParams(rk4), *system)),
         data(system->makeData()),
         saved(system->makeData()),
-        mujoco(system->model(), MjcfSnakeOptions{kDt, rk4 ? mjINT_RK4 : mjINT_EULER, true, kMuT, kMuN,
-                                                 kCapsuleRadius, system->model().g}),
+        mujoco(system->model(), MjcfSnakeOptions{kDt, rk4 ? mjINT_RK4 : mjINT_EULER, true, kMuT, kMuN, kCapsuleRadius}),
         gait(comparedGait()) {
     ref.resize(system->model().njoint());
     system->setInitialState(data, 0.0, Vec3::Zero(), true, false);
@@ -244,7 +243,7 @@ int main(int argc, char** argv) {
   const double check_s = std::stod(takeFlag(argc, argv, "physics_check_s", "3"));
   const int print_mjcf = std::stoi(takeFlag(argc, argv, "print_mjcf", "0"));
   if (print_mjcf > 0) {
-    std::fputs(snakeMjcf(comparedModel(print_mjcf), MjcfSnakeOptions{}).c_str(), stdout);
+    std::fputs(snakeMjcf(comparedModel(print_mjcf), MjcfSnakeOptions{}).xml.c_str(), stdout);
     return 0;
   }
   benchmark::Initialize(&argc, argv);

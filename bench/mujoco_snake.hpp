@@ -1,24 +1,12 @@
 #pragma once
 /// A snakesim chain as a MuJoCo 2.2 model, for benchmarks that compare the two
-/// engines on the same robot (crawling on a plane now; a swimmer later).
+/// engines on the same robot (crawling on a plane, or swimming).
 ///
-/// The MJCF is written from the snakesim Model, so masses, centres of mass,
-/// rotational inertias and lengths are the same by construction:
-///   - root body = the tail link, with slide x, slide y, a vertical slide z
-///     and a hinge about z (snakesim's dofs 0, 1, 2 plus the vertical dof
-///     MuJoCo needs for the link to rest on the floor through contact);
-///   - each further link a child body at the distal end of its parent, hinge
-///     about z (snakesim's relative joint angle), driven by a motor actuator
-///     (gear 1, ctrl = joint torque in N m, unlimited);
-///   - each link a capsule along its x axis with an explicit inertial (mass,
-///     CoM, izz = snakesim's rotational inertia), so geometry sets no mass;
-///   - ground friction per link through explicit contact pairs
-///     <pair geom1="floor" geom2="linkK" condim="3" friction="mu_t mu_n ...">.
-///     MuJoCo's plane-capsule collision puts the contact frame's first tangent
-///     on the capsule axis (engine_collision_primitive.c, mjc_PlaneCapsule), so
-///     friction[0] acts along the link and friction[1] across it, as
-///     snakesim's (tangential, normal) Coulomb law. Default geom-geom contacts
-///     are switched off (contype = conaffinity = 0): only the pairs collide.
+/// The MJCF comes from the library's writer (snakesim/io/mjcf.hpp, the one
+/// `snakesim export mjcf` uses), so masses, centres of mass, rotational
+/// inertias and lengths are the same by construction, ground friction is one
+/// explicit contact pair per link carrying (mu_t, mu_n), and the joints are
+/// base_x, base_y, (base_z), base_heading, joint1..joint<n-1>.
 ///
 /// Only for bench/: needs <mujoco/mujoco.h> and libmujoco (bench/CMakeLists.txt
 /// links it into every *mujoco*_bench).
@@ -36,12 +24,13 @@
 
 #include "snakesim/control/joint_control.hpp"
 #include "snakesim/dynamics/kinematics.hpp"
+#include "snakesim/io/mjcf.hpp"
 #include "snakesim/model/model.hpp"
 
 namespace snakesim::bench {
 
 /// What the MJCF adds to the snakesim model: contact geometry, friction,
-/// integrator and step.
+/// integrator and step. Gravity is the model's (model.g along -z).
 struct MjcfSnakeOptions {
   double timestep = 1e-4;                   ///< s
   mjtIntegrator integrator = mjINT_EULER;   ///< mjINT_EULER (semi-implicit) or mjINT_RK4
@@ -49,71 +38,21 @@ struct MjcfSnakeOptions {
   double mu_t = 0.01;                       ///< friction along the link (pair friction[0])
   double mu_n = 0.55;                       ///< friction across the link (pair friction[1])
   double radius = 0.01;                     ///< capsule radius (m); sets no mass
-  double g = 9.81;                          ///< gravity along -z (m/s^2)
 };
 
-/// MJCF text of a snakesim chain (links only; rotors are not written).
-/// Throws std::invalid_argument for a model with rotors.
-inline std::string snakeMjcf(const Model& model, const MjcfSnakeOptions& o) {
-  for (int r : model.rotor_dof)
-    if (r >= 0) throw std::invalid_argument("snakeMjcf: rotors are not supported");
-  std::ostringstream x;
-  x.precision(17);
-  const int n = model.nlink;
-  x << "<mujoco model=\"snakesim_snake_" << n << "\">\n"
-    << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
-    << "  <option timestep=\"" << o.timestep << "\" integrator=\""
-    << (o.integrator == mjINT_RK4 ? "RK4" : o.integrator == mjINT_IMPLICIT ? "implicit" : "Euler")
-    << "\" gravity=\"0 0 " << (o.ground ? -o.g : 0.0) << "\"/>\n"
-    << "  <default><geom contype=\"0\" conaffinity=\"0\"/></default>\n"
-    << "  <worldbody>\n";
-  if (o.ground) x << "    <geom name=\"floor\" type=\"plane\" size=\"0 0 1\"/>\n";
-  // nested bodies: tail first; link i hangs at the distal end of link i-1
-  std::string indent = "    ";
-  for (int i = 0; i < n; ++i) {
-    const int b = model.link_body[i];
-    const double L = model.link_length[i];
-    const double m = model.mass[b];
-    const Vec2 c = model.com[b];
-    const double izz = model.inertia_com[b];
-    // out-of-plane inertias: no rotational dof uses them; chosen to satisfy
-    // the triangle inequality MuJoCo checks (ixx + iyy >= izz)
-    const double ixx = 0.5 * m * o.radius * o.radius;
-    const double iyy = izz + ixx;
-    const double px = i == 0 ? 0.0 : model.link_length[i - 1];
-    const double pz = i == 0 && o.ground ? o.radius : 0.0;
-    x << indent << "<body name=\"link" << i << "\" pos=\"" << px << " 0 " << pz << "\">\n";
-    if (i == 0) {
-      x << indent << "  <joint name=\"root_x\" type=\"slide\" axis=\"1 0 0\"/>\n"
-        << indent << "  <joint name=\"root_y\" type=\"slide\" axis=\"0 1 0\"/>\n";
-      if (o.ground) x << indent << "  <joint name=\"root_z\" type=\"slide\" axis=\"0 0 1\"/>\n";
-      x << indent << "  <joint name=\"root_yaw\" type=\"hinge\" axis=\"0 0 1\"/>\n";
-    } else {
-      x << indent << "  <joint name=\"joint" << i - 1 << "\" type=\"hinge\" axis=\"0 0 1\"/>\n";
-    }
-    x << indent << "  <inertial pos=\"" << c.x() << " " << c.y() << " 0\" mass=\"" << m << "\" diaginertia=\""
-      << ixx << " " << iyy << " " << izz << "\"/>\n"
-      << indent << "  <geom name=\"geom" << i << "\" type=\"capsule\" fromto=\"0 0 0 " << L << " 0 0\" size=\""
-      << o.radius << "\"/>\n";
-    indent += "  ";
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    indent.resize(indent.size() - 2);
-    x << indent << "</body>\n";
-  }
-  x << "  </worldbody>\n";
-  if (o.ground) {
-    x << "  <contact>\n";
-    for (int i = 0; i < n; ++i)
-      x << "    <pair geom1=\"floor\" geom2=\"geom" << i << "\" condim=\"3\" friction=\"" << o.mu_t << " " << o.mu_n
-        << " 0.005 0.0001 0.0001\"/>\n";
-    x << "  </contact>\n";
-  }
-  x << "  <actuator>\n";
-  for (int j = 0; j < n - 1; ++j)
-    x << "    <motor name=\"motor" << j << "\" joint=\"joint" << j << "\" gear=\"1\" ctrllimited=\"false\"/>\n";
-  x << "  </actuator>\n</mujoco>\n";
-  return x.str();
+/// The library's MJCF of a snakesim chain with these options.
+inline MjcfExport snakeMjcf(const Model& model, const MjcfSnakeOptions& o) {
+  if (o.integrator != mjINT_EULER && o.integrator != mjINT_RK4)
+    throw std::invalid_argument("snakeMjcf: integrator must be mjINT_EULER or mjINT_RK4");
+  MjcfOptions mo;
+  mo.name = "snakesim_snake_" + std::to_string(model.nlink);
+  mo.timestep = o.timestep;
+  mo.integrator = o.integrator == mjINT_RK4 ? MjcfOptions::Integrator::kRK4 : MjcfOptions::Integrator::kEuler;
+  mo.floor = o.ground;
+  mo.mu_t = o.mu_t;
+  mo.mu_n = o.mu_n;
+  mo.radius = {o.radius};
+  return writeMjcf(model, mo);
 }
 
 /// Compiles MJCF text through MuJoCo's virtual file system (nothing on disk).
@@ -138,8 +77,10 @@ inline mjModel* loadMjcfString(const std::string& xml) {
 class MujocoSnake {
  public:
   MujocoSnake(const Model& model, const MjcfSnakeOptions& options)
-      : nlink_(model.nlink), xml_(snakeMjcf(model, options)) {
-    m_ = loadMjcfString(xml_);
+      : nlink_(model.nlink), export_(snakeMjcf(model, options)) {
+    for (int r : model.rotor_dof)
+      if (r >= 0) throw std::invalid_argument("MujocoSnake: rotors are not supported");
+    m_ = loadMjcfString(export_.xml);
     d_ = mj_makeData(m_);
     if (!d_) throw std::runtime_error("mj_makeData failed");
     auto adr = [&](const std::string& joint) {
@@ -147,13 +88,13 @@ class MujocoSnake {
       if (id < 0) throw std::runtime_error("MujocoSnake: no joint " + joint);
       return std::pair<int, int>(m_->jnt_qposadr[id], m_->jnt_dofadr[id]);
     };
-    for (const char* j : {"root_x", "root_y", "root_yaw"}) {
-      const auto [qa, da] = adr(j);
+    for (int k = 0; k < 3; ++k) {
+      const auto [qa, da] = adr(export_.joint_name[k]);
       base_qpos_.push_back(qa);
       base_dof_.push_back(da);
     }
     for (int j = 0; j < nlink_ - 1; ++j) {
-      const auto [qa, da] = adr("joint" + std::to_string(j));
+      const auto [qa, da] = adr(export_.joint_name[model.joint_dof[j]]);
       joint_qpos_.push_back(qa);
       joint_dof_.push_back(da);
     }
@@ -168,7 +109,7 @@ class MujocoSnake {
 
   mjModel* model() const { return m_; }
   mjData* data() const { return d_; }
-  const std::string& xml() const { return xml_; }
+  const std::string& xml() const { return export_.xml; }
   int njoint() const { return nlink_ - 1; }
 
   /// Sets the state from snakesim's q, v (size nv of a chain without rotors)
@@ -239,7 +180,7 @@ class MujocoSnake {
 
  private:
   int nlink_;
-  std::string xml_;
+  MjcfExport export_;
   mjModel* m_ = nullptr;
   mjData* d_ = nullptr;
   std::vector<int> base_qpos_, base_dof_, joint_qpos_, joint_dof_;

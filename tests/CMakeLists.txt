@@ -2,10 +2,19 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test executable per test file under tests/<folder>/, registered by name.
+# Tests named *mjcf* check exports with libmujoco (as bench/ does for *mujoco*).
 file(GLOB_RECURSE SNAKESIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+find_library(MUJOCO_LIBRARY NAMES mujoco)
 foreach(src ${SNAKESIM_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
+  if(name MATCHES "mjcf" AND NOT MUJOCO_LIBRARY)
+    message(WARNING "libmujoco not found: ${name} is not built")
+    continue()
+  endif()
   add_executable(${name} ${src})
+  if(name MATCHES "mjcf")
+    target_link_libraries(${name} PRIVATE ${MUJOCO_LIBRARY})
+  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE snakesim::snakesim GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE

@@ -9,6 +9,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 option(SNAKESIM_BUILD_TESTS "Build the test suite" ON)
 option(SNAKESIM_BUILD_BENCH "Build the benchmarks" ON)
 
@@ -24,25 +27,63 @@ find_package(nlohmann_json 3 REQUIRED)
 file(GLOB_RECURSE SNAKESIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(snakesim_lib ${SNAKESIM_SOURCES})
 add_library(snakesim::snakesim ALIAS snakesim_lib)
-set_target_properties(snakesim_lib PROPERTIES OUTPUT_NAME snakesim)
+# installed and exported as snakesim::snakesim (libsnakesim.a), see "Installation" below
+set_target_properties(snakesim_lib PROPERTIES OUTPUT_NAME snakesim EXPORT_NAME snakesim)
 target_include_directories(snakesim_lib PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(snakesim_lib PUBLIC cxx_std_20)
 target_link_libraries(snakesim_lib PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
-# SUNDIALS (Debian libsundials-dev 6.x) for the stiff integrators (src/integrators/sundials.cpp)
+# SUNDIALS (Debian libsundials-dev 6.x) for the stiff integrators (src/integrators/sundials.cpp).
+# Its libraries ride on an interface target, so that the installed package
+# finds them again on the user's machine (cmake/snakesimConfig.cmake.in)
+# instead of carrying this machine's paths.
 find_path(SUNDIALS_INCLUDE_DIR arkode/arkode_arkstep.h REQUIRED)
-foreach(lib sundials_arkode sundials_cvode sundials_nvecserial)
+add_library(snakesim_sundials INTERFACE)
+set_target_properties(snakesim_sundials PROPERTIES EXPORT_NAME sundials)
+set(SNAKESIM_SUNDIALS_LIBS sundials_arkode sundials_cvode sundials_nvecserial)
+foreach(lib ${SNAKESIM_SUNDIALS_LIBS})
   find_library(SNAKESIM_${lib} ${lib} REQUIRED)
-  target_link_libraries(snakesim_lib PUBLIC ${SNAKESIM_${lib}})
+  target_link_libraries(snakesim_sundials INTERFACE $<BUILD_INTERFACE:${SNAKESIM_${lib}}>)
 endforeach()
+target_link_libraries(snakesim_lib PUBLIC snakesim_sundials)
 target_include_directories(snakesim_lib PRIVATE ${SUNDIALS_INCLUDE_DIR})
 target_compile_options(snakesim_lib PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" PRIVATE SNAKESIM_VERSION="${PROJECT_VERSION}")
+# SNAKESIM_SOURCE_DIR (the experiments/ of this checkout) is for the tests of this build tree only
+target_compile_definitions(snakesim_lib PUBLIC $<BUILD_INTERFACE:SNAKESIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}">
+                                        PRIVATE SNAKESIM_VERSION="${PROJECT_VERSION}")
 
 # The command-line program.
 file(GLOB SNAKESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
 add_executable(snakesim ${SNAKESIM_APP_SOURCES})
 target_link_libraries(snakesim PRIVATE snakesim::snakesim CLI11::CLI11)
 target_compile_options(snakesim PRIVATE -Wall -Wextra)
+set_target_properties(snakesim PROPERTIES EXPORT_NAME cli)
+
+# Installation (docs/library.md): `cmake --install build --prefix P` puts the
+# library, every public header (the whole include/snakesim tree), the CLI, a
+# CMake package (find_package(snakesim CONFIG) -> snakesim::snakesim, and
+# snakesim::cli for the program) and a pkg-config file under P.
+set(SNAKESIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/snakesim)
+install(TARGETS snakesim_lib snakesim_sundials snakesim EXPORT snakesimTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/snakesim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT snakesimTargets NAMESPACE snakesim:: DESTINATION ${SNAKESIM_CMAKE_DIR})
+configure_package_config_file(cmake/snakesimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/snakesimConfig.cmake
+  INSTALL_DESTINATION ${SNAKESIM_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/snakesimConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/snakesimConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/snakesimConfigVersion.cmake
+  DESTINATION ${SNAKESIM_CMAKE_DIR})
+# pkg-config: relocatable (prefix from the file's own place), static library
+file(RELATIVE_PATH SNAKESIM_PC_TO_PREFIX "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" SNAKESIM_PC_TO_PREFIX "${SNAKESIM_PC_TO_PREFIX}")
+list(TRANSFORM SNAKESIM_SUNDIALS_LIBS PREPEND "-l" OUTPUT_VARIABLE SNAKESIM_PC_SUNDIALS)
+list(JOIN SNAKESIM_PC_SUNDIALS " " SNAKESIM_PC_SUNDIALS)
+configure_file(cmake/snakesim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/snakesim.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/snakesim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report/CMakeLists.txt)
   add_subdirectory(report)

@@ -64,3 +64,13 @@ run("compile with pkg-config" ${LAUNCHER} ${CXX} -O2 ${SNAKESIM_SOURCE_DIR}/exam
 run("external_example (pkg-config)" ${WORK}/external_example_pkgconfig
     ${SNAKESIM_SOURCE_DIR}/experiments/demo_serpentine_002.yaml 1)
 message(STATUS "${run_output}")
+
+# 5. docs/library.md shows the example's files verbatim
+file(READ ${SNAKESIM_SOURCE_DIR}/docs/library.md doc)
+foreach(f CMakeLists.txt main.cpp)
+  file(READ ${SNAKESIM_SOURCE_DIR}/examples/external/${f} text)
+  string(FIND "${doc}" "${text}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "docs/library.md does not show examples/external/${f} as it is")
+  endif()
+endforeach()

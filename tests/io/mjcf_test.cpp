@@ -25,6 +25,7 @@
 #include "snakesim/actuators/series_elastic.hpp"
 #include "snakesim/dynamics/crba.hpp"
 #include "snakesim/dynamics/kinematics.hpp"
+#include "snakesim/environment/ground.hpp"
 #include "snakesim/integrators/integrator.hpp"
 #include "snakesim/io/mjcf.hpp"
 #include "snakesim/io/scenario.hpp"
@@ -45,6 +46,15 @@ constexpr double kFreeMotionTol = 1e-9;       // m, rad, m/s, rad/s (snakesim's 
 constexpr double kInitialRateSpread = 0.5;    // rad/s (or m/s) added to the scenario's initial rates
 // the free motion must move the joints at least this much (rad), so the comparison can fail
 constexpr double kMinJointMotion = 1e-2;
+// a short passive run of every export in MuJoCo (s)
+constexpr double kShortRun = 0.1;
+// sliding on the floor: settling time at rest (s), initial speed (m/s), sliding
+// time (s), and the tolerance on the end speed (m/s): 10 % of what mu_t g
+// takes off along the links in that time
+constexpr double kSettleTime = 0.2;
+constexpr double kSlideSpeed = 0.1;
+constexpr double kSlideTime = 0.2;
+constexpr double kSlideTol = 2e-3;
 // keyframe values are written as shortest round-trip text
 constexpr double kKeyframeTol = 0.0;
 
@@ -147,6 +157,49 @@ TEST(MjcfExport, EveryExperimentLoadsInMujocoWithItsKeyframeAndTheUnsupportedLis
     const std::string head = e.ex.xml.substr(0, e.ex.xml.find("<compiler"));
     for (const auto& u : e.ex.unsupported) EXPECT_NE(head.find(u), std::string::npos) << u;
     EXPECT_TRUE(contains(e.ex.unsupported, "controller")) << "the controller is never in the file";
+  }
+}
+
+TEST(MjcfExport, EveryExportRunsInMujocoFromItsKeyframe) {
+  for (const auto& file : experimentFiles()) {
+    SCOPED_TRACE(file.string());
+    const Exported e(file);
+    ASSERT_TRUE(e.m);
+    MjDataPtr d(mj_makeData(e.m.get()));
+    mj_resetDataKeyframe(e.m.get(), d.get(), 0);
+    const long steps = std::lround(kShortRun / e.m->opt.timestep);
+    for (long s = 0; s < steps; ++s) mj_step(e.m.get(), d.get());
+    for (int k = 0; k < e.m->nq; ++k) EXPECT_TRUE(std::isfinite(d->qpos[k])) << k;
+    for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(d->warning[w].number, 0) << "MuJoCo warning " << w;
+  }
+}
+
+// Ground friction keeps its anisotropy in MuJoCo: a straight snake sliding
+// along its axis decelerates by mu_t g, sliding across it by mu_n g.
+TEST(MjcfExport, FloorPairsCarryTangentialAndNormalCoulombCoefficients) {
+  const Scenario sc = loadScenario((fs::path(SNAKESIM_SOURCE_DIR) / "experiments" / "demo_serpentine_002.yaml").string());
+  const auto system = buildSystem(sc);
+  const auto* ground = dynamic_cast<const GroundFriction*>(system->elements().at(0).get());
+  ASSERT_NE(ground, nullptr);
+  const CoulombFriction mu = std::get<CoulombFriction>(ground->law());
+  const Exported e(fs::path(SNAKESIM_SOURCE_DIR) / "experiments" / "demo_serpentine_002.yaml");
+  ASSERT_TRUE(e.m);
+  const Model& model = system->model();
+  for (int axis = 0; axis < 2; ++axis) {
+    SCOPED_TRACE(axis == 0 ? "along the links" : "across the links");
+    MjDataPtr d(mj_makeData(e.m.get()));
+    const Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nv), v = Eigen::VectorXd::Zero(model.nv);
+    e.setState(d.get(), q, v);
+    // settle on the floor at rest first, so that the contacts carry the weight
+    for (long s = 0; s < std::lround(kSettleTime / e.m->opt.timestep); ++s) mj_step(e.m.get(), d.get());
+    d->qvel[e.dadr[axis]] = kSlideSpeed;  // base_x is along the straight snake, base_y across it
+    for (long s = 0; s < std::lround(kSlideTime / e.m->opt.timestep); ++s) mj_step(e.m.get(), d.get());
+    const double v_end = d->qvel[e.dadr[axis]];
+    const double decel = (axis == 0 ? mu.mu_t : mu.mu_n) * model.g;
+    const double expected = std::max(0.0, kSlideSpeed - decel * kSlideTime);
+    EXPECT_NEAR(v_end, expected, kSlideTol);
+    std::printf("  sliding %s: %.4f m/s after %.2f s (expected %.4f from mu g = %.4f m/s^2)\n",
+                axis == 0 ? "along " : "across", v_end, kSlideTime, expected, decel);
   }
 }
 

@@ -36,7 +36,6 @@
 ///   - gravity along -z of the world; the initial state as keyframe "initial".
 /// Everything else is listed in MjcfExport::unsupported and in a comment at
 /// the top of the file, never dropped silently.
-#include <memory>
 #include <string>
 #include <vector>
 

@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "snakesim/io/mjcf.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/io/writers.hpp"
 #include "snakesim/sim/run_scenario.hpp"
@@ -89,7 +90,7 @@ int cmdRun(const std::string& file, const std::vector<std::string>& sets, std::s
       std::fprintf(stderr, "\rrun: %3.0f%%", 100.0 * f);
       std::fflush(stderr);
     };
-  const RunResult rr = runScenario(sc, *system, data, progress);  // io/scenario_water.hpp: full or control-oriented model
+  const RunResult rr = runScenario(sc, *system, data, progress);  // sim/run_scenario.hpp: full or control-oriented model
   if (progress) std::fprintf(stderr, "\r          \r");
   const std::filesystem::path dir(out);
   writeTrajectoryCsv((dir / "trajectory.csv").string(), rr.trajectory);
@@ -132,6 +133,23 @@ int cmdSweep(const std::string& file, const std::vector<std::string>& grids, con
     fmt::print(stderr, "snakesim: case {} ({}) did not complete: {}\n", i, values, res.cases[i].failure);
   }
   if (with_report) report(out);
+  return kExitOk;
+}
+
+// The robot as MuJoCo MJCF (io/mjcf.hpp); what MuJoCo cannot express goes to
+// stderr as well as into the file's top comment.
+int cmdExportMjcf(const std::string& file, const std::vector<std::string>& sets, const std::string& out) {
+  const Scenario sc = loadScenario(file, parseOverrides(sets));
+  const MjcfExport ex = exportMjcf(sc);
+  try {
+    saveMjcf(ex, out);
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "snakesim: error: -o: {}\n", e.what());
+    return kExitBadInput;
+  }
+  for (const auto& u : ex.unsupported) fmt::print(stderr, "snakesim: not in the MJCF: {}\n", u);
+  fmt::print("wrote {} (MuJoCo MJCF of {}; {} features MuJoCo cannot express are listed at its top)\n", out, sc.name,
+             ex.unsupported.size());
   return kExitOk;
 }
 
@@ -180,6 +198,13 @@ int main(int argc, char** argv) {
   bool markdown = false;
   CLI::App* keys = app.add_subcommand("keys", "list every scenario key from the schema (type, unit, default, meaning, source)");
   keys->add_flag("--markdown", markdown, "as the Markdown tables of docs/scenario_format.md");
+  CLI::App* export_cmd = app.add_subcommand("export", "write the scenario's robot in another simulator's format");
+  export_cmd->require_subcommand(1);
+  CLI::App* export_mjcf = export_cmd->add_subcommand(
+      "mjcf", "MuJoCo MJCF (docs/mjcf.md); what MuJoCo cannot express is listed on stderr and in the file");
+  export_mjcf->add_option("scenario", file, "scenario file (YAML)")->required();
+  export_mjcf->add_option("-o,--out", out, "output file, e.g. robot.xml")->required();
+  add_sets(export_mjcf);
 
   std::string report_dir;
   CLI::App* report_cmd = app.add_subcommand("report", "write DIR/report.html for a run or sweep folder");
@@ -201,6 +226,7 @@ int main(int argc, char** argv) {
       fmt::print("{}", scenarioKeysText(markdown));
       return kExitOk;
     }
+    if (export_mjcf->parsed()) return cmdExportMjcf(file, sets, out);
     if (report_cmd->parsed()) {
       report(report_dir);
       return kExitOk;

@@ -2,7 +2,10 @@
 // model eqs 34-37, point forces on the links eqs 22-25 against the torque of
 // eq 38, the pressure lag, valve sequences, antagonistic mirror symmetry and
 // the energy balance of a muscle-driven snake on Coulomb ground.
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -16,6 +19,19 @@
 #include "snakesim/environment/ground.hpp"
 #include "snakesim/sim/simulate.hpp"
 #include "test_util.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+// counts heap allocations (a step must make none)
+void* operator new(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace snakesim {
 namespace {
@@ -457,6 +473,25 @@ TEST(MuscleEnergy, MuscleWorkEqualsKineticEnergyPlusLosses) {
   // Coulomb law and the end stops have kinks where RK4 loses its fourth order)
   EXPECT_GT(std::abs(e1.residual()) / std::abs(e2.residual()), kMinConvergenceRatio)
       << e1.residual() << " -> " << e2.residual();
+}
+
+TEST(MuscleElement, StepsAllocateNothing) {
+  for (MuscleCommand cmd : {MuscleCommand::kWaveSign, MuscleCommand::kTable, MuscleCommand::kProportional}) {
+    std::mt19937 rng(2);
+    PneumaticMuscleParams mp = randomTable(rng, 5, false);
+    mp.command = cmd;
+    const auto sys = muscleSystem(6, mp, true);
+    Data d = sys->makeData();
+    sys->setInitialState(d, 0.0, Vec3::Zero(), false, false);
+    IntegratorParams ip;
+    ip.dt = 2e-4;
+    const auto integ = makeIntegrator(ip, *sys);
+    sys->forward(d);
+    integ->step(*sys, d, 1.0);
+    const long before = g_allocations.load();
+    for (int k = 0; k < 500; ++k) integ->step(*sys, d, 1.0);
+    EXPECT_EQ(g_allocations.load() - before, 0) << static_cast<int>(cmd);
+  }
 }
 
 }  // namespace

@@ -34,23 +34,31 @@ struct Paper003Case {
   double time_constant = 0.1; ///< s, pressure lag (paper 003 sec. 4.3)
   double period = 0.9226;     ///< s, valve cycle (from the paper's 2.27 rad/s)
   MuscleWave::Direction direction = MuscleWave::Direction::kTailToHead;
+  double delta = std::numbers::pi / 3;  ///< rad, phase lag between joints
+  double link_length = 0.07;  ///< m, assumed: > 2 h2 = 63.5 mm so the four attachments of a link stay apart
+  double inertia_scale = 1.0; ///< link inertia over the uniform rod's m L^2 / 12
+  double stop_stiffness = 20.0;  ///< N m/rad
+  double stop_damping = 0.04;    ///< N m s/rad
   double dt = 2e-4;           ///< s, RK4 step
   double duration = 36.0;     ///< s (paper Fig. 27)
 };
 
 constexpr double kTotalMass = 0.27;  // kg, paper 003 sec. 6.2.3
 constexpr int kLinks = 6;
-constexpr double kLinkLength = 0.07;  // m, assumed: > 2 h2 = 63.5 mm so the four attachments of a link stay apart
 
 std::unique_ptr<System> paper003Robot(const Paper003Case& c) {
   SnakeParams sp;
   sp.links = kLinks;
-  sp.length = {kLinkLength};
+  sp.length = {c.link_length};
   sp.mass = {kTotalMass / kLinks};
+  sp.inertia = {c.inertia_scale * (kTotalMass / kLinks) * c.link_length * c.link_length / 12.0};
   PneumaticMuscleParams mp;
   mp.time_constant = c.time_constant;
   mp.wave.period = c.period;
   mp.wave.direction = c.direction;
+  mp.wave.delta = c.delta;
+  mp.stop_stiffness = c.stop_stiffness;
+  mp.stop_damping = c.stop_damping;
   CoulombFriction cf;
   cf.mu_t = c.mu_t;
   cf.mu_n = c.mu_n;
@@ -184,6 +192,13 @@ MUSCLE_CASE(time_constant_0.2, with(&Paper003Case::time_constant, 0.2));
 MUSCLE_CASE(period_0.6, with(&Paper003Case::period, 0.6));
 MUSCLE_CASE(period_1.5, with(&Paper003Case::period, 1.5));
 MUSCLE_CASE(head_to_tail, headToTail());
+MUSCLE_CASE(delta_45deg, with(&Paper003Case::delta, std::numbers::pi / 4));
+MUSCLE_CASE(delta_90deg, with(&Paper003Case::delta, std::numbers::pi / 2));
+MUSCLE_CASE(link_length_0.08, with(&Paper003Case::link_length, 0.08));
+MUSCLE_CASE(link_inertia_x2, with(&Paper003Case::inertia_scale, 2.0));
+MUSCLE_CASE(stop_stiffness_10, with(&Paper003Case::stop_stiffness, 10.0));
+MUSCLE_CASE(stop_stiffness_40, with(&Paper003Case::stop_stiffness, 40.0));
+MUSCLE_CASE(stop_damping_0.01, with(&Paper003Case::stop_damping, 0.01));
 
 // The model's curves against pressure (paper Figs 15-16, 19/23, 24-26) with the default geometry.
 void printCurves() {

@@ -2,7 +2,7 @@
 // (target < 1 s CPU) and the locomotion experiment of Fig. 27 (about 100 mm
 // in 36 s) with the power efficiency of eq 39, and its sensitivity to the
 // values the paper leaves out (ground friction above all). The robot and the
-// reasons for each value: experiments/paper003_locomotion.yaml and
+// reasons for each value: experiments/drafts/paper003_locomotion.yaml and
 // docs/muscle.md. After Google Benchmark's table, main prints a markdown
 // table of every run (the one in docs/muscle.md):
 //

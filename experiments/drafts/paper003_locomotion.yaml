@@ -4,7 +4,9 @@
 # in a travelling sequence, creeps about 100 mm in 36 s.
 #
 # DRAFT (issue 11): the keys under robot.actuators are proposed here and
-# documented in docs/muscle.md; the scenario reader does not read them yet.
+# documented in docs/muscle.md; the scenario reader does not read them yet,
+# so the file lives in experiments/drafts/ (CliValidate.EveryExperimentFileIsValid
+# validates every experiments/*.yaml); move it up once the keys are wired.
 # The same robot runs today from bench/muscle_bench.cpp (paper003Robot),
 # whose table in docs/muscle.md holds the numbers and the sensitivities.
 # Values the paper gives are marked "paper"; every other value says why.
@@ -81,9 +83,9 @@ robot:
       # the tension at the reference length (N, default 0)
       amplitude: 0.5235987755982988
       preload_force: 0
-      # table only (see paper003_valve_table.yaml): times (s, increasing),
-      # states (rows of 2 (n-1) values 0/1 ordered 1L, 1R, 2L, 2R, ...),
-      # repeat_period (s, 0 = hold the last row)
+      # table only (see paper003_valve_table.yaml): table.rows, each
+      # [time s, 1L, 1R, 2L, 2R, ...] with 0/1 valve states, times strictly
+      # increasing; table.repeat_period (s, 0 = hold the last row)
 
 environment:
   gravity: 9.81

@@ -1,7 +1,8 @@
 # Paper 003, Fig. 10: the valve sequence written as a table of states, the
 # form a lab types in from its controller's activation table (valve command
 # (b) of issue 11). DRAFT: the keys under robot.actuators.valves.table are
-# proposed (docs/muscle.md); the scenario reader does not read them yet.
+# proposed (docs/muscle.md); the scenario reader does not read them yet
+# (hence experiments/drafts/, see paper003_locomotion.yaml).
 #
 # Everything but the valves is paper003_locomotion.yaml (same robot, ground,
 # integrator); only the differing keys are listed. The six rows are the

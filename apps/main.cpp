@@ -18,6 +18,7 @@
 
 #include "snakesim/io/scenario.hpp"
 #include "snakesim/io/writers.hpp"
+#include "snakesim/studies/interrupt.hpp"
 #include "snakesim/studies/sweep.hpp"
 
 #if __has_include("snakesim/io/report.hpp")
@@ -112,8 +113,10 @@ int cmdValidate(const std::string& file, const std::vector<std::string>& sets) {
 }
 
 int cmdSweep(const std::string& file, const std::vector<std::string>& grids, const std::vector<std::string>& sets,
-             const std::string& out, int jobs, bool keep_cases, bool with_report) {
+             const std::string& out, int jobs, bool keep_cases, bool with_report, FolderMode mode) {
+  installStudyInterruptHandlers();
   SweepOptions opt;
+  opt.folder_mode = mode;
   opt.overrides = parseOverrides(sets);
   for (const auto& g : grids) opt.grid.push_back(parseGrid(g));
   opt.out_dir = out;
@@ -122,8 +125,9 @@ int cmdSweep(const std::string& file, const std::vector<std::string>& grids, con
   opt.progress = stderrIsTerminal();
   const SweepResult res = runSweep(file, opt);
   const std::filesystem::path dir(out);
-  fmt::print("sweep: {} cases, {} completed, {} failed, {:.3g} s; wrote {} and {}\n", res.cases.size(), res.completed,
-             res.failed(), res.wall_time_s, (dir / "results.csv").string(), (dir / "sweep.json").string());
+  fmt::print("sweep: {} cases, {} completed, {} failed{}, {:.3g} s; wrote {} and {}\n", res.cases.size(), res.completed,
+             res.failed(), res.resumed ? fmt::format(" ({} read back by --resume)", res.resumed) : "", res.wall_time_s,
+             (dir / "results.csv").string(), (dir / "sweep.json").string());
   for (size_t i = 0; i < res.cases.size(); ++i) {
     if (res.cases[i].completed) continue;
     std::string values;
@@ -131,6 +135,11 @@ int cmdSweep(const std::string& file, const std::vector<std::string>& grids, con
     fmt::print(stderr, "snakesim: case {} ({}) did not complete: {}\n", i, values, res.cases[i].failure);
   }
   if (with_report) report(out);
+  if (res.failed() > 0) {
+    fmt::print(stderr, "snakesim: error: {} of {} cases did not complete (the failure column of {})\n",
+               res.failed(), res.cases.size(), (dir / "results.csv").string());
+    return kExitIncomplete;
+  }
   return kExitOk;
 }
 
@@ -171,6 +180,12 @@ int main(int argc, char** argv) {
   sweep->add_option("--jobs", jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
   sweep->add_flag("--keep-cases", keep_cases, "keep each case's files under DIR/cases/case_NNNN/");
   sweep->add_flag("--report", with_report, "also write DIR/report.html");
+  bool resume = false, force = false;
+  auto add_folder_flags = [&](CLI::App* cmd) {
+    auto* r = cmd->add_flag("--resume", resume, "continue the same study in a used DIR (finished cases are kept)");
+    cmd->add_flag("--force", force, "remove the study files in a used DIR and start over")->excludes(r);
+  };
+  add_folder_flags(sweep);
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", file, "scenario file (YAML)")->required();
@@ -188,9 +203,10 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  const FolderMode folder_mode = resume ? FolderMode::Resume : force ? FolderMode::Force : FolderMode::Fresh;
   try {
     if (run->parsed()) return cmdRun(file, sets, out, with_report);
-    if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report);
+    if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report, folder_mode);
     if (validate->parsed()) return cmdValidate(file, sets);
     if (report_cmd->parsed()) {
       report(report_dir);
@@ -199,6 +215,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     fmt::print(stderr, "snakesim: error: {}\n", e.what());
     return kExitBadInput;
+  } catch (const StudyInterrupted& e) {
+    fmt::print(stderr, "\nsnakesim: {}\n", e.what());
+    return 128 + e.signalNumber();
   } catch (const std::exception& e) {
     fmt::print(stderr, "snakesim: error: {}\n", e.what());
     return kExitError;

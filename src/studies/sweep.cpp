@@ -10,6 +10,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -19,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "snakesim/io/writers.hpp"
+#include "snakesim/studies/interrupt.hpp"
 
 namespace snakesim {
 
@@ -69,7 +71,33 @@ std::string clock(double seconds) {
                    : fmt::format("{}:{:02d}", s / 60, s % 60);
 }
 
+// Thrown from the progress callback to cancel a running case.
+struct CaseCancelled {};
+
+// One line of text for a table field: line breaks become spaces.
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
 }  // namespace
+
+const std::vector<std::string>& metricNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, value] : numericMetrics(Metrics{})) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
+int metricIndex(const std::string& name, const std::string& option) {
+  const auto& names = metricNames();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return static_cast<int>(i);
+  throw InputError(option, 0, name, fmt::format("unknown metric; one of {}", fmt::join(names, ", ")));
+}
 
 GridAxis parseGrid(const std::string& text) {
   // the key is checked as a --set key is
@@ -143,14 +171,31 @@ std::vector<std::vector<Override>> expandGrid(const std::vector<GridAxis>& grid)
 
 std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int jobs, bool progress,
                                  const CaseCallback& after_case) {
+  RunCasesOptions opt;
+  opt.jobs = jobs;
+  opt.progress = progress;
+  opt.after_case = after_case;
+  return runCases(scenarios, opt);
+}
+
+std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, const RunCasesOptions& options) {
+  const CaseCallback& after_case = options.after_case;
+  const bool progress = options.progress;
   const int n = static_cast<int>(scenarios.size());
   std::vector<CaseResult> results(n);
-  if (n == 0) return results;
-  int threads = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, n);
+  for (int i = 0; i < n; ++i) results[i].index = i;
+  // the cases to run, in order
+  std::vector<int> todo;
+  for (int i = 0; i < n; ++i)
+    if (options.skip.empty() || !options.skip[i]) todo.push_back(i);
+  const int n_todo = static_cast<int>(todo.size());
+  if (n_todo == 0) return results;
+  int threads = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, n_todo);
 
   std::atomic<int> next{0}, done{0}, failed{0}, running{threads};
-  std::vector<std::atomic<double>> fraction(n);
+  std::vector<std::atomic<double>> fraction(n_todo);
+  std::vector<char> processed(n, 0);
   for (auto& f : fraction) f = 0.0;
   std::mutex mutex;
   std::condition_variable finished;
@@ -158,15 +203,19 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int job
 
   // each worker takes the next case: its own System and Data
   auto worker = [&]() {
-    for (int i = next++; i < n; i = next++) {
+    for (int k = next++; k < n_todo; k = next++) {
+      if (studyInterruptSignal() != 0) break;
+      const int i = todo[k];
       CaseResult& cr = results[i];
-      cr.index = i;
       const auto t0 = std::chrono::steady_clock::now();
       try {
         const auto system = buildSystem(scenarios[i]);
         Data data = initialData(scenarios[i], *system);
-        std::atomic<double>& f = fraction[i];
-        RunResult rr = runScenario(scenarios[i], *system, data, [&f](double x) { f = x; });
+        std::atomic<double>& f = fraction[k];
+        RunResult rr = runScenario(scenarios[i], *system, data, [&f](double x) {
+          f = x;
+          if (studyInterruptSignal() != 0) throw CaseCancelled{};
+        });
         cr.completed = rr.completed;
         cr.failure = rr.failure;
         cr.failure_time_s = rr.failure_time;
@@ -179,16 +228,30 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int job
             // a failed write fails the sweep: stop taking cases
             std::lock_guard<std::mutex> lock(mutex);
             if (!callback_error) callback_error = std::current_exception();
-            next = n;
+            next = n_todo;
           }
         }
+      } catch (const CaseCancelled&) {
+        cr.cancelled = true;
       } catch (const std::exception& e) {
         cr.completed = false;
         cr.failure = fmt::format("error: {}", e.what());
       }
       cr.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      fraction[i] = 1.0;
-      if (!cr.completed) ++failed;
+      for (const auto& [name, value] : numericMetrics(cr.metrics))
+        cr.metric_values.push_back(cr.completed ? value : std::numeric_limits<double>::quiet_NaN());
+      fraction[k] = 1.0;
+      if (!cr.cancelled && options.on_finished) {
+        try {
+          options.on_finished(cr);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(mutex);
+          if (!callback_error) callback_error = std::current_exception();
+          next = n_todo;
+        }
+      }
+      processed[i] = 1;
+      if (!cr.completed && !cr.cancelled) ++failed;
       {
         std::lock_guard<std::mutex> lock(mutex);
         ++done;
@@ -213,12 +276,12 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int job
       const bool all = finished.wait_for(lock, std::chrono::milliseconds(250), [&] { return running == 0; });
       double work = 0.0;
       for (const auto& f : fraction) work += f;
-      work /= n;
+      work /= n_todo;
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::string left =
           work > 0.02 && !all ? fmt::format(", about {} left", clock(elapsed * (1.0 - work) / work)) : "";
-      std::fprintf(stderr, "\rsweep: %d/%d cases done, %d failed, %3.0f%% of the work, %s elapsed%s   ", done.load(),
-                   n, failed.load(), 100.0 * work, clock(elapsed).c_str(), left.c_str());
+      std::fprintf(stderr, "\rstudy: %d/%d cases done, %d failed, %3.0f%% of the work, %s elapsed%s   ", done.load(),
+                   n_todo, failed.load(), 100.0 * work, clock(elapsed).c_str(), left.c_str());
       std::fflush(stderr);
       if (all) break;
     }
@@ -226,16 +289,79 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int job
   }
   for (auto& t : pool) t.join();
   if (callback_error) std::rethrow_exception(callback_error);
+  // cases that never started because a signal stopped the study
+  for (int i : todo)
+    if (!processed[i]) results[i].cancelled = true;
   return results;
 }
 
-std::vector<std::string> resultsColumns(const std::vector<GridAxis>& grid) {
-  std::vector<std::string> cols = {"case"};
-  for (const auto& a : grid) cols.push_back(a.key);
+std::vector<std::string> studyColumns(const std::string& id_column, const std::vector<std::string>& parameters) {
+  std::vector<std::string> cols = {id_column};
+  cols.insert(cols.end(), parameters.begin(), parameters.end());
   cols.push_back("completed");
-  for (const auto& [name, value] : numericMetrics(Metrics{})) cols.push_back(name);
-  cols.push_back("wall_time_s");
+  for (const auto& name : metricNames()) cols.push_back(name);
+  cols.push_back("failure");
   return cols;
+}
+
+StudyRun runStudyCases(const std::vector<Scenario>& scenarios, const std::vector<std::string>& ids,
+                       const std::vector<std::vector<std::string>>& params, StudyTable* table,
+                       const RunCasesOptions& options) {
+  const int n = static_cast<int>(scenarios.size());
+  const size_t n_metrics = metricNames().size();
+  RunCasesOptions opt = options;
+  opt.skip.assign(n, false);
+  if (table)
+    for (int i = 0; i < n; ++i) opt.skip[i] = table->has(i);
+  // the row of a finished case, as the table holds it
+  auto fields_of = [&](const CaseResult& cr) {
+    std::vector<std::string> f = {ids[cr.index]};
+    f.insert(f.end(), params[cr.index].begin(), params[cr.index].end());
+    f.push_back(cr.completed ? "1" : "0");
+    for (double v : cr.metric_values) f.push_back(cr.completed ? formatNumber(v) : "nan");
+    f.push_back(oneLine(cr.failure));
+    return f;
+  };
+  if (table) {
+    const auto user = options.on_finished;
+    opt.on_finished = [&, user](const CaseResult& cr) {
+      table->append(cr.index, fields_of(cr), cr.wall_time_s);
+      if (user) user(cr);
+    };
+  }
+  StudyRun run;
+  run.cases = runCases(scenarios, opt);
+  for (int i = 0; i < n; ++i) {
+    CaseResult& cr = run.cases[i];
+    if (opt.skip[i]) {
+      // read back: completed, metrics and failure from the row
+      const std::vector<std::string>& row = *table->row(i);
+      const size_t c = 1 + params[i].size();
+      if (row.size() != c + 1 + n_metrics + 1 || row[0] != ids[i] ||
+          !std::equal(params[i].begin(), params[i].end(), row.begin() + 1))
+        throw InputError("--resume", 0, table->dir(),
+                         fmt::format("case {} in journal.csv has other values than this study's case {}", row[0], ids[i]));
+      cr.completed = row[c] == "1";
+      cr.metric_values.clear();
+      for (size_t m = 0; m < n_metrics; ++m) cr.metric_values.push_back(std::strtod(row[c + 1 + m].c_str(), nullptr));
+      cr.failure = row.back();
+      ++run.resumed;
+    }
+    if (cr.cancelled)
+      ++run.cancelled;
+    else if (cr.completed)
+      ++run.completed;
+    else
+      ++run.failed;
+  }
+  run.interrupted = run.cancelled > 0;
+  return run;
+}
+
+std::vector<std::string> resultsColumns(const std::vector<GridAxis>& grid) {
+  std::vector<std::string> keys;
+  for (const auto& a : grid) keys.push_back(a.key);
+  return studyColumns("case", keys);
 }
 
 SweepResult runSweep(const std::string& scenario_file, const SweepOptions& options) {
@@ -259,78 +385,87 @@ SweepResult runSweep(const std::string& scenario_file, const SweepOptions& optio
     ovs.insert(ovs.end(), values.begin(), values.end());
     if (scenarios.empty()) {
       scenarios.push_back(loadScenario(scenario_file, ovs));
-      std::ifstream in(scenario_file, std::ios::binary);
-      std::ostringstream ss;
-      ss << in.rdbuf();
-      text = ss.str();
+      text = readFileText(scenario_file);
     } else {
       scenarios.push_back(parseScenario(text, scenario_file, ovs));
     }
   }
 
-  // run, keeping each case's files if asked
-  const std::filesystem::path dir(options.out_dir);
-  CaseCallback keep;
-  if (options.keep_cases && !options.out_dir.empty())
-    keep = [&dir](int i, const Scenario& sc, const System& system, const RunResult& rr) {
-      const std::filesystem::path case_dir = dir / "cases" / fmt::format("case_{:04d}", i);
-      writeTrajectoryCsv((case_dir / "trajectory.csv").string(), rr.trajectory);
-      writeSummaryJson((case_dir / "summary.json").string(), sc, system, rr);
-    };
-  const auto t0 = std::chrono::steady_clock::now();
-  sweep.cases = runCases(scenarios, options.jobs, options.progress, keep);
-  sweep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const auto& c : sweep.cases) sweep.completed += c.completed ? 1 : 0;
-  if (options.out_dir.empty()) return sweep;
-
-  // results.csv: case, swept values, completed, metrics (nan where the case failed), wall time
-  const std::vector<std::string> cols = resultsColumns(options.grid);
-  std::string csv;
-  auto field = [&csv](const std::string& text, bool first = false) {
-    if (!first) csv.push_back(',');
-    csv.append(text);
-  };
-  for (size_t c = 0; c < cols.size(); ++c) field(csvField(cols[c]), c == 0);
-  csv.push_back('\n');
-  for (size_t i = 0; i < sweep.cases.size(); ++i) {
-    const CaseResult& cr = sweep.cases[i];
-    field(std::to_string(i), true);
-    for (const auto& ov : sweep.case_values[i]) field(csvField(ov.value));
-    field(cr.completed ? "1" : "0");
-    for (const auto& [name, value] : numericMetrics(cr.metrics)) field(cr.completed ? formatNumber(value) : "nan");
-    field(formatNumber(cr.wall_time_s));
-    csv.push_back('\n');
-  }
-  writeFileAtomic((dir / "results.csv").string(), csv);
-
-  // sweep.json: what was swept and how it went
-  ojson j = ojson::object();
-  j["snakesim_version"] = snakesimVersion();
-  j["scenario_file"] = scenario_file;
+  // what the study is, for --resume
   ojson grid = ojson::array();
   for (const auto& a : options.grid) {
     ojson values = ojson::array();
     for (const auto& v : a.values) values.push_back(valueJson(v));
     grid.push_back({{"key", a.key}, {"values", values}});
   }
-  j["grid"] = grid;
   ojson sets = ojson::array();
   for (const auto& ov : options.overrides) sets.push_back({{"key", ov.key}, {"value", ov.value}});
+  StudyIdentity identity{"sweep", scenario_file, text,
+                         ojson{{"overrides", sets}, {"grid", grid}, {"keep_cases", options.keep_cases}}};
+
+  // the folder is checked and the journal opened before any case runs
+  std::unique_ptr<StudyTable> table;
+  if (!options.out_dir.empty())
+    table = std::make_unique<StudyTable>(options.out_dir, "results.csv", resultsColumns(options.grid), identity,
+                                         options.folder_mode, std::vector<std::string>{"sweep.json", "report.html"});
+
+  // run, keeping each case's files if asked
+  const std::filesystem::path dir(options.out_dir);
+  RunCasesOptions run_opt;
+  run_opt.jobs = options.jobs;
+  run_opt.progress = options.progress;
+  if (options.keep_cases && !options.out_dir.empty())
+    run_opt.after_case = [&dir](int i, const Scenario& sc, const System& system, const RunResult& rr) {
+      const std::filesystem::path case_dir = dir / "cases" / fmt::format("case_{:04d}", i);
+      writeTrajectoryCsv((case_dir / "trajectory.csv").string(), rr.trajectory);
+      writeSummaryJson((case_dir / "summary.json").string(), sc, system, rr);
+    };
+  std::vector<std::string> ids;
+  std::vector<std::vector<std::string>> params;
+  for (size_t i = 0; i < sweep.case_values.size(); ++i) {
+    ids.push_back(std::to_string(i));
+    std::vector<std::string> p;
+    for (const auto& ov : sweep.case_values[i]) p.push_back(ov.value);
+    params.push_back(p);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  StudyRun run = runStudyCases(scenarios, ids, params, table.get(), run_opt);
+  sweep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sweep.cases = std::move(run.cases);
+  sweep.completed = run.completed;
+  sweep.resumed = run.resumed;
+  if (!table) {
+    if (run.interrupted) throw StudyInterrupted(studyInterruptSignal(), run.completed + run.failed,
+                                                static_cast<int>(sweep.cases.size()), "(nowhere: no --out)");
+    return sweep;
+  }
+
+  // results.csv and timings.csv from the journal, then sweep.json
+  const std::string status = run.interrupted ? "interrupted" : "finished";
+  table->writeTable(status, ojson{{"cases", sweep.cases.size()}, {"completed", run.completed}, {"failed", run.failed}});
+  ojson j = ojson::object();
+  j["snakesim_version"] = snakesimVersion();
+  j["status"] = status;
+  j["scenario_file"] = scenario_file;
+  j["grid"] = grid;
   j["overrides"] = sets;
   j["cases"] = sweep.cases.size();
-  j["completed"] = sweep.completed;
-  j["failed"] = sweep.failed();
+  j["finished"] = run.completed + run.failed;
+  j["completed"] = run.completed;
+  j["failed"] = run.failed;
+  j["resumed"] = run.resumed;
   ojson metrics = ojson::array();
-  for (const auto& [name, value] : numericMetrics(Metrics{})) metrics.push_back(name);
+  for (const auto& name : metricNames()) metrics.push_back(name);
   j["metrics"] = metrics;
   j["kept_cases"] = options.keep_cases;
   ojson failures = ojson::array();
   for (const auto& cr : sweep.cases)
-    if (!cr.completed)
-      failures.push_back({{"case", cr.index}, {"failure", cr.failure}, {"failure_time_s", cr.failure_time_s}});
+    if (!cr.completed && !cr.cancelled) failures.push_back({{"case", cr.index}, {"failure", cr.failure}});
   j["failures"] = failures;
-  j["wall_time_s"] = sweep.wall_time_s;
   writeFileAtomic((dir / "sweep.json").string(), j.dump(2) + "\n");
+  if (run.interrupted)
+    throw StudyInterrupted(studyInterruptSignal(), run.completed + run.failed, static_cast<int>(sweep.cases.size()),
+                           (dir / "results.csv").string());
   return sweep;
 }
 

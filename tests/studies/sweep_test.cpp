@@ -15,6 +15,7 @@
 
 #include "snakesim/io/scenario.hpp"
 #include "snakesim/io/writers.hpp"
+#include "snakesim/studies/study_table.hpp"
 #include "snakesim/studies/sweep.hpp"
 
 namespace snakesim {
@@ -39,12 +40,7 @@ std::string slurp(const fs::path& p) {
 std::vector<std::vector<std::string>> readCsv(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(slurp(p));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> f;
-    std::istringstream ls(line);
-    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    rows.push_back(f);
-  }
+  for (std::string line; std::getline(in, line);) rows.push_back(splitCsvLine(line));
   return rows;
 }
 
@@ -190,7 +186,7 @@ TEST(SweepRun, FourCasesWriteResultsAndKeptCases) {
   EXPECT_EQ(res.completed, 4);
   EXPECT_EQ(res.failed(), 0);
 
-  // results.csv: case, swept keys, completed, every numeric metric, wall time
+  // results.csv: case, swept keys, completed, every numeric metric, failure (no wall time)
   const auto rows = readCsv(dir / "out" / "results.csv");
   ASSERT_EQ(rows.size(), 5u);
   const auto& header = rows[0];
@@ -199,7 +195,12 @@ TEST(SweepRun, FourCasesWriteResultsAndKeptCases) {
   EXPECT_EQ(header[1], "gait.alpha");
   EXPECT_EQ(header[2], "robot.links");
   EXPECT_EQ(header[3], "completed");
-  EXPECT_EQ(header.back(), "wall_time_s");
+  EXPECT_EQ(header.back(), "failure");
+  EXPECT_EQ(columnOf(header, "wall_time_s"), -1);
+  // the wall times are in timings.csv, one per case
+  const auto timings = readCsv(dir / "out" / "timings.csv");
+  ASSERT_EQ(timings.size(), 5u);
+  EXPECT_EQ(timings[0], (std::vector<std::string>{"case_index", "wall_time_s"}));
   for (const auto& [name, value] : numericMetrics(Metrics{})) EXPECT_GE(columnOf(header, name), 0) << name;
   const std::vector<std::pair<std::string, std::string>> expected = {{"0.2", "3"}, {"0.2", "4"}, {"0.4", "3"},
                                                                       {"0.4", "4"}};

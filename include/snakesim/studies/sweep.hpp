@@ -2,8 +2,11 @@
 /// Parameter sweeps: the cartesian product of grids over scenario keys, every
 /// case validated before any runs, then run in parallel (one System and Data
 /// per case). Writes DIR/results.csv and DIR/sweep.json
-/// (docs/output_formats.md). Later studies (Taguchi arrays, searches) call
-/// runCases with their own list of scenarios.
+/// (docs/output_formats.md) through a StudyTable (studies/study_table.hpp):
+/// each finished case is in DIR/journal.csv at once, --resume continues a
+/// killed sweep, and results.csv is bitwise the same for any --jobs. The
+/// other studies (Taguchi arrays, searches) call runStudyCases with their own
+/// list of scenarios.
 #include <functional>
 #include <string>
 #include <vector>
@@ -11,6 +14,7 @@
 #include "snakesim/io/scenario.hpp"
 #include "snakesim/metrics/metrics.hpp"
 #include "snakesim/sim/simulate.hpp"
+#include "snakesim/studies/study_table.hpp"
 
 namespace snakesim {
 
@@ -36,10 +40,18 @@ struct CaseResult {
   bool completed = false;
   std::string failure;        ///< why it stopped (divergence or an error), "" if completed
   double failure_time_s = 0.0;
-  Metrics metrics;
+  bool cancelled = false;     ///< stopped by SIGINT/SIGTERM: not finished, not recorded
+  Metrics metrics;            ///< only for cases run in this process (not read back by --resume)
+  std::vector<double> metric_values;  ///< numericMetrics order (metricNames()); NaN when not completed
   long steps = 0;
   double wall_time_s = 0.0;
 };
+
+/// Names of the metric columns of study tables (numericMetrics order).
+const std::vector<std::string>& metricNames();
+/// Position of a metric in metricNames(); throws InputError(option, 0, name,
+/// "unknown metric; one of ...") when there is none.
+int metricIndex(const std::string& name, const std::string& option);
 
 /// Called from a worker thread after each case, before its trajectory is
 /// dropped (for --keep-cases). Must be thread-safe across different cases.
@@ -52,6 +64,39 @@ using CaseCallback =
 std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int jobs, bool progress = false,
                                  const CaseCallback& after_case = {});
 
+struct RunCasesOptions {
+  int jobs = 0;                 ///< threads; 0 = all cores
+  bool progress = false;        ///< progress line on stderr
+  CaseCallback after_case;      ///< see CaseCallback
+  /// Called from a worker thread when a case finished (completed or failed;
+  /// not when cancelled). Must be thread-safe.
+  std::function<void(const CaseResult&)> on_finished;
+  std::vector<bool> skip;       ///< (cases) true: not run (finished earlier); empty = run all
+};
+/// The same with options. Once studyInterruptSignal() is set no case starts
+/// and running cases are cancelled (CaseResult::cancelled).
+std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, const RunCasesOptions& options);
+
+/// A study's table columns: id column, parameter columns, then "completed",
+/// every metric (metricNames()), and "failure" (why a case did not complete).
+std::vector<std::string> studyColumns(const std::string& id_column, const std::vector<std::string>& parameters);
+
+/// What runStudyCases gives: every case, read back from the table for the
+/// cases an earlier run finished.
+struct StudyRun {
+  std::vector<CaseResult> cases;  ///< (cases) in case order; cancelled ones are not finished
+  int completed = 0, failed = 0, resumed = 0, cancelled = 0;
+  bool interrupted = false;       ///< a signal stopped it (the table is still consistent)
+};
+
+/// Runs the cases that `table` does not hold (all when table is null),
+/// appending each finished one at once as the row [ids[i], params[i]...,
+/// completed, metrics..., failure]. Cases are independent and bitwise
+/// reproducible, so the table does not depend on `jobs`.
+StudyRun runStudyCases(const std::vector<Scenario>& scenarios, const std::vector<std::string>& ids,
+                       const std::vector<std::vector<std::string>>& params, StudyTable* table,
+                       const RunCasesOptions& options);
+
 struct SweepOptions {
   std::vector<Override> overrides;  ///< --set, applied before the grid values
   std::vector<GridAxis> grid;
@@ -59,21 +104,26 @@ struct SweepOptions {
   int jobs = 0;                     ///< threads; 0 = all cores
   bool keep_cases = false;          ///< DIR/cases/case_NNNN/{trajectory.csv, summary.json}
   bool progress = false;            ///< progress line on stderr (the CLI sets it when stderr is a terminal)
+  FolderMode folder_mode = FolderMode::Fresh;  ///< a used out_dir: refuse, --resume or --force
 };
 
 struct SweepResult {
   std::vector<std::vector<Override>> case_values;  ///< (cases) the grid values of each case
   std::vector<CaseResult> cases;
   int completed = 0;
+  int resumed = 0;                                 ///< cases read back from an earlier run (--resume)
   int failed() const { return static_cast<int>(cases.size()) - completed; }
   double wall_time_s = 0.0;
 };
 
-/// Expands the grid, loads and validates every case (throws InputError
-/// before running any), runs them, and writes the files when out_dir is set.
+/// Expands the grid, loads and validates every case and checks the output
+/// folder (throws InputError before running any), runs them, and writes the
+/// files when out_dir is set. Throws StudyInterrupted (studies/interrupt.hpp)
+/// after writing the finished cases when SIGINT/SIGTERM stopped it.
 SweepResult runSweep(const std::string& scenario_file, const SweepOptions& options);
 
-/// Column names of results.csv for this grid.
+/// Column names of results.csv for this grid: case, the keys, completed,
+/// the metrics, failure (no wall time: that is in timings.csv).
 std::vector<std::string> resultsColumns(const std::vector<GridAxis>& grid);
 
 }  // namespace snakesim

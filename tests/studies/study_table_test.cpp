@@ -1,0 +1,260 @@
+// Studies that lose nothing: the study folder (a used folder is refused
+// unless --resume or --force, --resume of another study is refused, a torn
+// journal line is dropped), and the snakesim program killed by SIGKILL or
+// stopped by SIGTERM mid-sweep and resumed to the table of an uninterrupted
+// run, bitwise, with the same table for --jobs 1 and 2.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "snakesim/io/scenario.hpp"
+#include "snakesim/studies/study_table.hpp"
+#include "snakesim/studies/sweep.hpp"
+
+namespace snakesim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// how long a test waits for the child to finish some cases before it gives up
+constexpr auto kWaitForCases = std::chrono::seconds(120);
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 128 + SIGTERM;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(SNAKESIM_TEST_TMP) / "study_table_test" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int countLines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+StudyIdentity identity(const std::string& grid) {
+  return StudyIdentity{"sweep", "s.yaml", "name: x\n", nlohmann::ordered_json{{"grid", grid}}};
+}
+
+// ---- the folder ---------------------------------------------------------------------
+
+TEST(StudyFolder, AUsedFolderIsRefusedUnlessResumedOrForced) {
+  const fs::path dir = scratch("used");
+  const std::vector<std::string> cols = {"case", "x"};
+  {
+    StudyTable t((dir / "out").string(), "results.csv", cols, identity("a"), FolderMode::Fresh);
+    t.append(0, {"0", "1.5"}, 0.1);
+    t.append(2, {"2", "x,\"y\""}, 0.2);  // quoted fields round-trip
+  }
+  std::ofstream(dir / "out" / "mine.txt") << "not the study's";
+  try {
+    StudyTable t((dir / "out").string(), "results.csv", cols, identity("a"), FolderMode::Fresh);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--out: " + (dir / "out").string() + ": is a used output folder", 0), 0u)
+        << e.what();
+  }
+  {
+    StudyTable t((dir / "out").string(), "results.csv", cols, identity("a"), FolderMode::Resume);
+    EXPECT_EQ(t.resumedCount(), 2);
+    EXPECT_TRUE(t.has(0));
+    EXPECT_FALSE(t.has(1));
+    ASSERT_NE(t.row(2), nullptr);
+    EXPECT_EQ((*t.row(2))[1], "x,\"y\"");
+    t.writeTable("finished");
+  }
+  EXPECT_EQ(slurp(dir / "out" / "results.csv"), "case,x\n0,1.5\n2,\"x,\"\"y\"\"\"\n");
+  // another study: refused, naming what differs, and nothing is changed
+  const std::string before = slurp(dir / "out" / "journal.csv");
+  try {
+    StudyTable t((dir / "out").string(), "results.csv", cols, identity("b"), FolderMode::Resume);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("--resume: " + (dir / "out").string() + ": holds another study: grid differs", 0), 0u) << msg;
+  }
+  EXPECT_EQ(slurp(dir / "out" / "journal.csv"), before);
+  // --force removes the study's files (not others) and starts over
+  {
+    StudyTable t((dir / "out").string(), "results.csv", cols, identity("b"), FolderMode::Force);
+    EXPECT_EQ(t.finishedCount(), 0);
+  }
+  EXPECT_FALSE(fs::exists(dir / "out" / "results.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "mine.txt"));
+  EXPECT_EQ(countLines(slurp(dir / "out" / "journal.csv")), 1);
+}
+
+TEST(StudyFolder, ATornJournalLineIsDroppedOnResume) {
+  const fs::path dir = scratch("torn");
+  const std::vector<std::string> cols = {"case", "x"};
+  {
+    StudyTable t(dir.string(), "results.csv", cols, identity("a"), FolderMode::Fresh);
+    t.append(1, {"1", "10"}, 0.1);
+  }
+  // a kill in the middle of a write leaves a line without its end
+  std::ofstream(dir / "journal.csv", std::ios::app) << "0,0,2";
+  {
+    StudyTable t(dir.string(), "results.csv", cols, identity("a"), FolderMode::Resume);
+    EXPECT_EQ(t.resumedCount(), 1);
+    EXPECT_FALSE(t.has(0));
+    t.append(0, {"0", "20"}, 0.1);
+    t.writeTable("finished");
+  }
+  EXPECT_EQ(slurp(dir / "results.csv"), "case,x\n0,20\n1,10\n");
+}
+
+TEST(StudyFolder, AFileAsTheFolderIsBadInput) {
+  const fs::path dir = scratch("file");
+  std::ofstream(dir / "f") << "x";
+  EXPECT_THROW(StudyTable((dir / "f").string(), "results.csv", {"case"}, identity("a"), FolderMode::Fresh), InputError);
+}
+
+// ---- the program, killed and resumed --------------------------------------------------
+
+// 16 links, 2 s at 1e-4: about 0.15 s a case
+const char* kCase = R"(name: resume_case
+robot: {links: 16, link_length: 0.08, link_mass: 0.1}
+environment: {ground: {model: coulomb, mu_t: 0.01, mu_n: 0.55, v_threshold: 0.001}}
+gait: {type: serpenoid, alpha: 0.4, speed: 0.16}
+integrator: {method: rk4, dt: 1.0e-4}
+run: {duration: 2}
+output: {rate: 10}
+)";
+
+// Starts `snakesim ARGS` in `cwd` (output to files), returns its pid.
+pid_t start(const fs::path& cwd, const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(cwd.c_str()) != 0) _exit(127);
+    const int out = open("child.out", O_WRONLY | O_CREAT | O_APPEND, 0644);
+    const int err = open("child.err", O_WRONLY | O_CREAT | O_APPEND, 0644);
+    dup2(out, 1);
+    dup2(err, 2);
+    std::vector<char*> argv = {const_cast<char*>(SNAKESIM_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(SNAKESIM_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int waitExit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return WEXITSTATUS(status);
+}
+
+int run(const fs::path& cwd, const std::vector<std::string>& args) { return waitExit(start(cwd, args)); }
+
+// Waits until the journal holds at least `rows` finished cases.
+bool waitForRows(const fs::path& journal, int rows) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < kWaitForCases) {
+    if (fs::exists(journal) && countLines(slurp(journal)) >= rows + 1) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+std::vector<std::string> sweepArgs(const std::string& out, const std::string& jobs) {
+  return {"sweep", "case.yaml", "--grid", "gait.alpha=0.3:0.6:0.1", "--grid", "gait.K_n=[1, 2]", "--out", out, "--jobs", jobs};
+}
+
+TEST(StudyResume, KilledAndResumedGivesTheUninterruptedTableForAnyJobs) {
+  const fs::path dir = scratch("kill");
+  std::ofstream(dir / "case.yaml") << kCase;
+  // the reference: uninterrupted, one job
+  ASSERT_EQ(run(dir, sweepArgs("ref", "1")), 0) << slurp(dir / "child.err");
+  const std::string reference = slurp(dir / "ref" / "results.csv");
+  ASSERT_EQ(countLines(reference), 1 + 8);
+  // two jobs give the same bytes
+  ASSERT_EQ(run(dir, sweepArgs("two", "2")), 0) << slurp(dir / "child.err");
+  EXPECT_EQ(slurp(dir / "two" / "results.csv"), reference);
+
+  // SIGKILL after some cases: the journal keeps them
+  const pid_t pid = start(dir, sweepArgs("killed", "2"));
+  ASSERT_TRUE(waitForRows(dir / "killed" / "journal.csv", 2));
+  kill(pid, SIGKILL);
+  EXPECT_EQ(waitExit(pid), 128 + SIGKILL);
+  const int kept = countLines(slurp(dir / "killed" / "journal.csv")) - 1;
+  EXPECT_GE(kept, 2);
+  // the same command without --resume is refused, and changes nothing
+  EXPECT_EQ(run(dir, sweepArgs("killed", "1")), kExitBadInput);
+  EXPECT_EQ(countLines(slurp(dir / "killed" / "journal.csv")) - 1, kept);
+  // --resume of another grid is refused
+  std::vector<std::string> other = sweepArgs("killed", "1");
+  other[3] = "gait.alpha=0.3:0.7:0.1";
+  other.push_back("--resume");
+  EXPECT_EQ(run(dir, other), kExitBadInput);
+  EXPECT_NE(slurp(dir / "child.err").find("holds another study: grid differs"), std::string::npos);
+  // resumed: only the missing cases run, and the table is the reference's
+  std::vector<std::string> resume = sweepArgs("killed", "1");
+  resume.push_back("--resume");
+  ASSERT_EQ(run(dir, resume), 0) << slurp(dir / "child.err");
+  EXPECT_EQ(slurp(dir / "killed" / "results.csv"), reference);
+  const auto j = nlohmann::json::parse(slurp(dir / "killed" / "sweep.json"));
+  EXPECT_EQ(j["resumed"].get<int>(), kept);
+  EXPECT_EQ(countLines(slurp(dir / "killed" / "timings.csv")), 1 + 8);
+}
+
+TEST(StudyResume, SigtermLeavesAConsistentTableAndResumes) {
+  const fs::path dir = scratch("term");
+  std::ofstream(dir / "case.yaml") << kCase;
+  ASSERT_EQ(run(dir, sweepArgs("ref", "2")), 0) << slurp(dir / "child.err");
+  const std::string reference = slurp(dir / "ref" / "results.csv");
+  const pid_t pid = start(dir, sweepArgs("stopped", "1"));
+  ASSERT_TRUE(waitForRows(dir / "stopped" / "journal.csv", 2));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(waitExit(pid), kExitInterrupted);
+  EXPECT_NE(slurp(dir / "child.err").find("interrupted by SIGTERM"), std::string::npos) << slurp(dir / "child.err");
+  // a consistent table: the finished cases, each a row of the reference, in case order
+  const std::string partial = slurp(dir / "stopped" / "results.csv");
+  const int rows = countLines(partial) - 1;
+  EXPECT_GE(rows, 2);
+  EXPECT_LT(rows, 8);
+  std::istringstream lines(partial);
+  for (std::string line; std::getline(lines, line);) EXPECT_NE(reference.find(line + "\n"), std::string::npos) << line;
+  const auto study = nlohmann::json::parse(slurp(dir / "stopped" / "study.json"));
+  EXPECT_EQ(study["status"], "interrupted");
+  std::vector<std::string> resume = sweepArgs("stopped", "2");
+  resume.push_back("--resume");
+  ASSERT_EQ(run(dir, resume), 0) << slurp(dir / "child.err");
+  EXPECT_EQ(slurp(dir / "stopped" / "results.csv"), reference);
+}
+
+TEST(StudyResume, ASweepWithFailedCasesExitsNonZeroAndSaysHowMany) {
+  const fs::path dir = scratch("fail");
+  std::ofstream(dir / "case.yaml") << "name: tiny\nrobot: {links: 3}\nenvironment: {ground: {model: viscous}}\n"
+                                      "gait: {type: serpenoid, alpha: 0.3, speed: 0.2}\n"
+                                      "integrator: {dt: 1.0e-3}\nrun: {duration: 0.3}\n";
+  const int code = run(dir, {"sweep", "case.yaml", "--grid", "environment.ground.c_n=[5.5, 1.0e5, 2.0e5]", "--out", "o"});
+  EXPECT_EQ(code, 3);
+  EXPECT_NE(slurp(dir / "child.err").find("2 of 3 cases did not complete"), std::string::npos) << slurp(dir / "child.err");
+}
+
+}  // namespace
+}  // namespace snakesim

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "snakesim/io/writers.hpp"
 #include "snakesim/studies/interrupt.hpp"
 #include "snakesim/studies/sweep.hpp"
+#include "snakesim/studies/taguchi_study.hpp"
 
 #if __has_include("snakesim/io/report.hpp")
 #include "snakesim/io/report.hpp"
@@ -143,6 +145,62 @@ int cmdSweep(const std::string& file, const std::vector<std::string>& grids, con
   return kExitOk;
 }
 
+struct TaguchiArgs {
+  std::vector<std::string> factors;
+  std::string response, goal = "smaller", array;
+  std::optional<double> target;
+};
+
+int cmdTaguchi(const std::string& file, const TaguchiArgs& a, const std::vector<std::string>& sets,
+               const std::string& out, int jobs, FolderMode mode) {
+  installStudyInterruptHandlers();
+  TaguchiOptions opt;
+  opt.overrides = parseOverrides(sets);
+  for (const auto& f : a.factors) opt.factors.push_back(parseFactor(f));
+  opt.response = a.response;
+  opt.goal = a.goal == "larger" ? SnGoal::Larger : a.goal == "nominal" ? SnGoal::Nominal : SnGoal::Smaller;
+  opt.target = a.target;
+  opt.array = a.array;
+  opt.out_dir = out;
+  opt.jobs = jobs;
+  opt.progress = stderrIsTerminal();
+  opt.folder_mode = mode;
+  const TaguchiResult res = runTaguchi(file, opt);
+  const std::filesystem::path dir(out);
+  fmt::print("taguchi: {} runs of {} ({} completed, {} failed{}); wrote {}\n", res.array.runs(), res.array.name,
+             res.run.completed, res.run.failed,
+             res.run.resumed ? fmt::format(", {} read back by --resume", res.run.resumed) : "", (dir / "runs.csv").string());
+  if (!res.analysed) {
+    fmt::print(stderr, "snakesim: error: {}\n", res.analysis_note);
+    return kExitIncomplete;
+  }
+  fmt::print("ANOVA of the S/N ratio (dB), {}-the-better on {}; {}\n", snGoalName(opt.goal), opt.response,
+             res.anova_sn.pooled_note);
+  fmt::print("  {:<24} {:>3} {:>12} {:>12} {:>12} {:>10} {:>8}\n", "source", "DF", "SS", "MS", "F", "p", "%");
+  for (const auto& r : res.anova_sn.rows)
+    fmt::print("  {:<24} {:>3} {:>12.6g} {:>12.6g} {:>12} {:>10} {:>8.4g}\n", r.source, r.df, r.ss, r.ms,
+               r.f ? fmt::format("{:.6g}", *r.f) : "", r.p ? fmt::format("{:.3g}", *r.p) : "", r.contribution_percent);
+  fmt::print("main effects (mean S/N per level, dB):\n");
+  for (const auto& e : res.effects) {
+    std::string levels;
+    for (size_t l = 0; l < e.values.size(); ++l) levels += fmt::format("  {}: {:.4f}", e.values[l], e.mean_sn[l]);
+    fmt::print("  {:<24}{}   (delta {:.4g}, rank {})\n", e.factor, levels, e.delta_sn, e.rank);
+  }
+  std::string best;
+  for (size_t f = 0; f < opt.factors.size(); ++f)
+    best += fmt::format("{}{}={}", best.empty() ? "" : " ", opt.factors[f].key, opt.factors[f].values[res.prediction.levels[f]]);
+  fmt::print("optimum: {}\n  predicted S/N {:.4f} dB{}; confirmation run: {} {}, S/N {:.4f} dB (run 1: {}, {:.4f} dB)\n", best,
+             res.prediction.predicted_sn,
+             res.prediction.predicted_response_from_sn ? fmt::format(" ({} {:.6g})", opt.response, *res.prediction.predicted_response_from_sn) : "",
+             opt.response, number(res.confirmed_response), res.confirmed_sn, number(res.response[0]), res.sn[0]);
+  fmt::print("files: design.csv, runs.csv, anova.csv, main_effects.csv, optimum.json in {}\n", out);
+  if (!res.confirmation.completed) {
+    fmt::print(stderr, "snakesim: error: the confirmation run did not complete: {}\n", res.confirmation.failure);
+    return kExitIncomplete;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -187,6 +245,24 @@ int main(int argc, char** argv) {
   };
   add_folder_flags(sweep);
 
+  TaguchiArgs tg;
+  CLI::App* taguchi = app.add_subcommand("taguchi", "Taguchi design: orthogonal array, S/N, ANOVA, optimum and its confirmation run");
+  taguchi->add_option("scenario", file, "scenario file (YAML)")->required();
+  taguchi->add_option("--factor", tg.factors, "key.path=v1,v2,... (2-4 levels); repeatable, in column order")
+      ->type_name("KEY=LEVELS")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->required();
+  taguchi->add_option("--response", tg.response, "the metric analysed (a summary.json metric name)")->required();
+  taguchi->add_option("--goal", tg.goal, "smaller | larger | nominal (the-better / the-best)")
+      ->check(CLI::IsMember({"smaller", "larger", "nominal"}));
+  taguchi->add_option("--target", tg.target, "the nominal response (with --goal nominal)");
+  taguchi->add_option("--array", tg.array, "force an array: L4 L8 L9 L16 L16(4^5) L18 L27 L32");
+  add_sets(taguchi);
+  taguchi->add_option("--out", out, "output folder")->required();
+  taguchi->add_option("--jobs", jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  add_folder_flags(taguchi);
+
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", file, "scenario file (YAML)")->required();
   add_sets(validate);
@@ -208,6 +284,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return cmdRun(file, sets, out, with_report);
     if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report, folder_mode);
     if (validate->parsed()) return cmdValidate(file, sets);
+    if (taguchi->parsed()) return cmdTaguchi(file, tg, sets, out, jobs, folder_mode);
     if (report_cmd->parsed()) {
       report(report_dir);
       return kExitOk;

@@ -20,6 +20,7 @@
 #include "snakesim/io/scenario.hpp"
 #include "snakesim/io/writers.hpp"
 #include "snakesim/studies/interrupt.hpp"
+#include "snakesim/studies/search.hpp"
 #include "snakesim/studies/sweep.hpp"
 #include "snakesim/studies/taguchi_study.hpp"
 
@@ -201,6 +202,97 @@ int cmdTaguchi(const std::string& file, const TaguchiArgs& a, const std::vector<
   return kExitOk;
 }
 
+struct SearchArgs {
+  std::string key, bracket, maximise, minimise, method = "bobyqa";
+  double tol = 1e-3;
+  std::vector<std::string> keys, constraints;
+  int budget = 100;
+  unsigned long seed = 1;
+};
+
+// The common part of search and optimise: metric and direction, folder, --set.
+SearchOptions searchOptions(const SearchArgs& a, const std::vector<std::string>& sets, const std::string& out,
+                            FolderMode mode) {
+  if (a.maximise.empty() == a.minimise.empty())
+    throw InputError("--maximise", 0, "", "give one of --maximise METRIC or --minimise METRIC");
+  SearchOptions o;
+  o.overrides = parseOverrides(sets);
+  o.maximise = !a.maximise.empty();
+  o.metric = o.maximise ? a.maximise : a.minimise;
+  o.out_dir = out;
+  o.folder_mode = mode;
+  o.progress = stderrIsTerminal();
+  return o;
+}
+
+void printBest(const SearchResult& res, const std::vector<std::string>& keys, const SearchOptions& o,
+               const std::string& out, const std::string& summary) {
+  const int m = metricIndex(o.metric, "--maximise");
+  fmt::print("{} evaluations ({} read back by --resume): {}\n", res.cases.size(), res.resumed, res.stop_reason);
+  if (res.best < 0) {
+    fmt::print("no evaluation completed{}\n", o.constraints.empty() ? "" : " within the constraints");
+    return;
+  }
+  std::string at;
+  for (size_t i = 0; i < keys.size(); ++i) at += fmt::format("{}{}={}", at.empty() ? "" : " ", keys[i], formatNumber(res.points[res.best][i]));
+  fmt::print("best: {} gives {} = {} (evaluation {})\n", at, o.metric, formatNumber(res.cases[res.best].metric_values[m]),
+             res.best + 1);
+  const std::filesystem::path dir(out);
+  fmt::print("files: {}, {}, {}\n", (dir / "runs.csv").string(), (dir / summary).string(), (dir / "best.yaml").string());
+}
+
+int cmdSearch(const std::string& file, const SearchArgs& a, const std::vector<std::string>& sets, const std::string& out,
+              FolderMode mode) {
+  installStudyInterruptHandlers();
+  SearchOptions o = searchOptions(a, sets, out, mode);
+  o.key = parseOverride(a.key + "=0", "--key").key;
+  const size_t comma = a.bracket.find(',');
+  char* end = nullptr;
+  bool ok = comma != std::string::npos;
+  if (ok) {
+    const std::string lo = a.bracket.substr(0, comma), hi = a.bracket.substr(comma + 1);
+    o.bracket_lo = std::strtod(lo.c_str(), &end);
+    ok = !lo.empty() && *end == '\0' && std::isfinite(o.bracket_lo);
+    o.bracket_hi = std::strtod(hi.c_str(), &end);
+    ok = ok && !hi.empty() && *end == '\0' && std::isfinite(o.bracket_hi);
+  }
+  if (!ok) throw InputError("--bracket", 0, "", fmt::format("expected a,b (two numbers); got '{}'", a.bracket));
+  o.tol = a.tol;
+  const SearchResult res = runGoldenSectionSearch(file, o);
+  fmt::print("search: golden-section on {} in [{}, {}], tol {}\n", o.key, formatNumber(o.bracket_lo),
+             formatNumber(o.bracket_hi), formatNumber(o.tol));
+  printBest(res, {o.key}, o, out, "search.json");
+  if (!res.bracketed) {
+    fmt::print(stderr,
+               "snakesim: error: --bracket: {},{} does not bracket an interior {} of {}: neither interior point beats "
+               "both ends (the 4 evaluations are in {}); widen or move the bracket\n",
+               formatNumber(o.bracket_lo), formatNumber(o.bracket_hi), o.maximise ? "maximum" : "minimum", o.metric,
+               (std::filesystem::path(out) / "runs.csv").string());
+    return kExitBadInput;
+  }
+  return res.best < 0 ? kExitIncomplete : kExitOk;
+}
+
+int cmdOptimise(const std::string& file, const SearchArgs& a, const std::vector<std::string>& sets,
+                const std::string& out, FolderMode mode) {
+  installStudyInterruptHandlers();
+  SearchOptions o = searchOptions(a, sets, out, mode);
+  const auto method = optimiseMethodByName(a.method);
+  if (!method)
+    throw InputError("--method", 0, a.method, "unknown method; one of bobyqa, neldermead, cobyla, crs2, isres");
+  o.method = *method;
+  for (const auto& k : a.keys) o.keys.push_back(parseKeyBounds(k));
+  for (const auto& c : a.constraints) o.constraints.push_back(parseConstraint(c));
+  o.budget = a.budget;
+  o.seed = a.seed;
+  const SearchResult res = runOptimisation(file, o);
+  std::vector<std::string> keys;
+  for (const auto& k : o.keys) keys.push_back(k.key);
+  fmt::print("optimise: {} over {} key(s), budget {}, seed {}\n", optimiseMethodName(o.method), keys.size(), o.budget, o.seed);
+  printBest(res, keys, o, out, "optimise.json");
+  return res.best < 0 ? kExitIncomplete : kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -263,6 +355,39 @@ int main(int argc, char** argv) {
   taguchi->add_option("--jobs", jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
   add_folder_flags(taguchi);
 
+  SearchArgs sa;
+  auto add_direction = [&](CLI::App* cmd) {
+    auto* mx = cmd->add_option("--maximise", sa.maximise, "the metric to maximise");
+    cmd->add_option("--minimise", sa.minimise, "the metric to minimise")->excludes(mx);
+  };
+  CLI::App* search = app.add_subcommand("search", "golden-section search on one scalar key");
+  search->add_option("scenario", file, "scenario file (YAML)")->required();
+  search->add_option("--key", sa.key, "the scenario key searched")->required();
+  search->add_option("--bracket", sa.bracket, "a,b: the interval searched")->required();
+  add_direction(search);
+  search->add_option("--tol", sa.tol, "stop when the bracket is narrower than this (default 1e-3)");
+  add_sets(search);
+  search->add_option("--out", out, "output folder: runs.csv, search.json, best.yaml")->required();
+  add_folder_flags(search);
+
+  CLI::App* optimise_cmd = app.add_subcommand("optimise", "NLopt derivative-free optimisation over scenario keys");
+  optimise_cmd->add_option("scenario", file, "scenario file (YAML)")->required();
+  optimise_cmd->add_option("--method", sa.method, "bobyqa (default), neldermead, cobyla, crs2, isres");
+  optimise_cmd->add_option("--key", sa.keys, "key.path=lower:upper; repeatable")
+      ->type_name("KEY=LO:HI")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->required();
+  add_direction(optimise_cmd);
+  optimise_cmd->add_option("--constraint", sa.constraints, "metric<=value or metric>=value (cobyla, isres); repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  optimise_cmd->add_option("--budget", sa.budget, "evaluations at most (default 100)");
+  optimise_cmd->add_option("--seed", sa.seed, "seed of the stochastic methods (crs2, isres; default 1)");
+  add_sets(optimise_cmd);
+  optimise_cmd->add_option("--out", out, "output folder: runs.csv, optimise.json, best.yaml")->required();
+  add_folder_flags(optimise_cmd);
+
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", file, "scenario file (YAML)")->required();
   add_sets(validate);
@@ -285,6 +410,8 @@ int main(int argc, char** argv) {
     if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report, folder_mode);
     if (validate->parsed()) return cmdValidate(file, sets);
     if (taguchi->parsed()) return cmdTaguchi(file, tg, sets, out, jobs, folder_mode);
+    if (search->parsed()) return cmdSearch(file, sa, sets, out, folder_mode);
+    if (optimise_cmd->parsed()) return cmdOptimise(file, sa, sets, out, folder_mode);
     if (report_cmd->parsed()) {
       report(report_dir);
       return kExitOk;

@@ -304,6 +304,25 @@ std::vector<std::string> studyColumns(const std::string& id_column, const std::v
   return cols;
 }
 
+std::vector<std::string> studyRowFields(const std::string& id, const std::vector<std::string>& params,
+                                        const CaseResult& cr) {
+  std::vector<std::string> f = {id};
+  f.insert(f.end(), params.begin(), params.end());
+  f.push_back(cr.completed ? "1" : "0");
+  for (double v : cr.metric_values) f.push_back(cr.completed ? formatNumber(v) : "nan");
+  f.push_back(oneLine(cr.failure));
+  return f;
+}
+
+CaseResult caseFromStudyRow(const std::vector<std::string>& row, size_t n_params) {
+  CaseResult cr;
+  const size_t c = 1 + n_params;
+  cr.completed = row.at(c) == "1";
+  for (size_t m = 0; m < metricNames().size(); ++m) cr.metric_values.push_back(std::strtod(row.at(c + 1 + m).c_str(), nullptr));
+  cr.failure = row.back();
+  return cr;
+}
+
 StudyRun runStudyCases(const std::vector<Scenario>& scenarios, const std::vector<std::string>& ids,
                        const std::vector<std::vector<std::string>>& params, StudyTable* table,
                        const RunCasesOptions& options) {
@@ -314,14 +333,7 @@ StudyRun runStudyCases(const std::vector<Scenario>& scenarios, const std::vector
   if (table)
     for (int i = 0; i < n; ++i) opt.skip[i] = table->has(i);
   // the row of a finished case, as the table holds it
-  auto fields_of = [&](const CaseResult& cr) {
-    std::vector<std::string> f = {ids[cr.index]};
-    f.insert(f.end(), params[cr.index].begin(), params[cr.index].end());
-    f.push_back(cr.completed ? "1" : "0");
-    for (double v : cr.metric_values) f.push_back(cr.completed ? formatNumber(v) : "nan");
-    f.push_back(oneLine(cr.failure));
-    return f;
-  };
+  auto fields_of = [&](const CaseResult& cr) { return studyRowFields(ids[cr.index], params[cr.index], cr); };
   if (table) {
     const auto user = options.on_finished;
     opt.on_finished = [&, user](const CaseResult& cr) {
@@ -341,10 +353,10 @@ StudyRun runStudyCases(const std::vector<Scenario>& scenarios, const std::vector
           !std::equal(params[i].begin(), params[i].end(), row.begin() + 1))
         throw InputError("--resume", 0, table->dir(),
                          fmt::format("case {} in journal.csv has other values than this study's case {}", row[0], ids[i]));
-      cr.completed = row[c] == "1";
-      cr.metric_values.clear();
-      for (size_t m = 0; m < n_metrics; ++m) cr.metric_values.push_back(std::strtod(row[c + 1 + m].c_str(), nullptr));
-      cr.failure = row.back();
+      const CaseResult back = caseFromStudyRow(row, params[i].size());
+      cr.completed = back.completed;
+      cr.metric_values = back.metric_values;
+      cr.failure = back.failure;
       ++run.resumed;
     }
     if (cr.cancelled)

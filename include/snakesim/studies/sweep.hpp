@@ -81,6 +81,13 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, const R
 /// every metric (metricNames()), and "failure" (why a case did not complete).
 std::vector<std::string> studyColumns(const std::string& id_column, const std::vector<std::string>& parameters);
 
+/// The table row of a finished case: [id, params..., completed, metrics..., failure].
+std::vector<std::string> studyRowFields(const std::string& id, const std::vector<std::string>& params,
+                                        const CaseResult& case_result);
+/// A case read back from its row (completed, metric_values, failure); n_params
+/// parameter columns follow the id.
+CaseResult caseFromStudyRow(const std::vector<std::string>& row, size_t n_params);
+
 /// What runStudyCases gives: every case, read back from the table for the
 /// cases an earlier run finished.
 struct StudyRun {

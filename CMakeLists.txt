@@ -45,6 +45,21 @@ endif()
 target_compile_options(snakesim_lib PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" PRIVATE SNAKESIM_VERSION="${PROJECT_VERSION}")
 
+# MPI (Debian libopenmpi-dev), optional: `mpirun -np K snakesim sweep|taguchi ...` spreads a
+# study's cases over ranks (src/studies/distributed.cpp); without it studies run in one process.
+option(SNAKESIM_WITH_MPI "Build the MPI study runner when MPI is found" ON)
+if(SNAKESIM_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(SNAKESIM_WITH_MPI AND MPI_CXX_FOUND)
+  message(STATUS "snakesim: MPI found, studies can run across ranks")
+  target_link_libraries(snakesim_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_HAS_MPI=1)
+  find_program(SNAKESIM_MPIRUN NAMES mpirun mpiexec)
+else()
+  target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_HAS_MPI=0)
+endif()
+
 # The command-line program.
 file(GLOB SNAKESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
 add_executable(snakesim ${SNAKESIM_APP_SOURCES})

@@ -19,6 +19,7 @@
 
 #include "snakesim/io/scenario.hpp"
 #include "snakesim/io/writers.hpp"
+#include "snakesim/studies/distributed.hpp"
 #include "snakesim/studies/interrupt.hpp"
 #include "snakesim/studies/search.hpp"
 #include "snakesim/studies/sweep.hpp"
@@ -296,6 +297,15 @@ int cmdOptimise(const std::string& file, const SearchArgs& a, const std::vector<
 }  // namespace
 
 int main(int argc, char** argv) {
+  // under mpirun/srun: one rank 0 that writes and reports, the others run cases quietly
+  initDistributed(&argc, &argv);
+  struct Finalize {
+    ~Finalize() { finalizeDistributed(); }
+  } finalize;
+  // (their errors still reach the terminal through a copy of stderr)
+  const int worker_stderr = distributedRank() != 0 ? ::dup(STDERR_FILENO) : -1;
+  if (distributedRank() != 0 && (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)))
+    return kExitError;
   CLI::App app{"snakesim: simulator for planar snake robots"};
   app.require_subcommand(1);
   app.set_version_flag("--version", snakesimVersion());
@@ -405,7 +415,16 @@ int main(int argc, char** argv) {
   }
 
   const FolderMode folder_mode = resume ? FolderMode::Resume : force ? FolderMode::Force : FolderMode::Fresh;
+  const bool rank_0 = distributedRank() == 0;
   try {
+    if (!rank_0) {
+      // the other ranks run their share of the cases; rank 0 reports and sets the exit code
+      if (sweep->parsed()) cmdSweep(file, grids, sets, out, jobs, keep_cases, false, folder_mode);
+      if (taguchi->parsed()) cmdTaguchi(file, tg, sets, out, jobs, folder_mode);
+      if (search->parsed()) cmdSearch(file, sa, sets, out, folder_mode);
+      if (optimise_cmd->parsed()) cmdOptimise(file, sa, sets, out, folder_mode);
+      return kExitOk;
+    }
     if (run->parsed()) return cmdRun(file, sets, out, with_report);
     if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report, folder_mode);
     if (validate->parsed()) return cmdValidate(file, sets);
@@ -416,13 +435,20 @@ int main(int argc, char** argv) {
       report(report_dir);
       return kExitOk;
     }
+  } catch (const StudyRefusedOnRank0&) {
+    return kExitBadInput;  // rank 0 says why
   } catch (const InputError& e) {
-    fmt::print(stderr, "snakesim: error: {}\n", e.what());
+    if (rank_0) fmt::print(stderr, "snakesim: error: {}\n", e.what());
     return kExitBadInput;
   } catch (const StudyInterrupted& e) {
     fmt::print(stderr, "\nsnakesim: {}\n", e.what());
     return 128 + e.signalNumber();
   } catch (const std::exception& e) {
+    if (!rank_0) {
+      const std::string line = fmt::format("snakesim (rank {}): error: {}\n", distributedRank(), e.what());
+      if (::write(worker_stderr, line.data(), line.size()) < 0) return kExitError;
+      return kExitError;
+    }
     fmt::print(stderr, "snakesim: error: {}\n", e.what());
     return kExitError;
   }

@@ -15,6 +15,7 @@
 #include <nlopt.hpp>
 
 #include "snakesim/io/writers.hpp"
+#include "snakesim/studies/distributed.hpp"
 #include "snakesim/studies/interrupt.hpp"
 
 namespace snakesim {
@@ -395,6 +396,8 @@ SearchResult runGoldenSectionSearch(const std::string& file, const SearchOptions
   const std::string text = readFileText(file);
   loadScenario(file, o.overrides);
   checkKeysAt(file, text, o.overrides, {KeyBounds{o.key, o.bracket_lo, o.bracket_hi}});
+  // a golden-section search is sequential: under MPI rank 0 runs it alone
+  if (distributedRank() != 0) return SearchResult{};
   auto table = openTable(o, "search", file, text, {o.key},
                          ojson{{"key", o.key}, {"bracket", {o.bracket_lo, o.bracket_hi}}, {"tol", o.tol}}, "search.json");
   CaseEvaluator eval(file, text, o.overrides, {o.key}, table.get(), o.progress);
@@ -449,6 +452,8 @@ SearchResult runOptimisation(const std::string& file, const SearchOptions& o) {
   const std::string text = readFileText(file);
   loadScenario(file, o.overrides);
   checkKeysAt(file, text, o.overrides, o.keys);
+  // NLopt evaluates one point at a time: under MPI rank 0 runs the search alone
+  if (distributedRank() != 0) return SearchResult{};
   std::vector<std::string> keys;
   ojson kj = ojson::array(), cj = ojson::array();
   for (const auto& k : o.keys) {

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "snakesim/io/writers.hpp"
+#include "snakesim/studies/distributed.hpp"
 #include "snakesim/studies/interrupt.hpp"
 
 namespace snakesim {
@@ -342,7 +343,8 @@ StudyRun runStudyCases(const std::vector<Scenario>& scenarios, const std::vector
     };
   }
   StudyRun run;
-  run.cases = runCases(scenarios, opt);
+  run.cases = distributedActive() ? runCasesDistributed(scenarios, opt) : runCases(scenarios, opt);
+  if (distributedRank() != 0) return run;  // rank 0 holds the table and the results
   for (int i = 0; i < n; ++i) {
     CaseResult& cr = run.cases[i];
     if (opt.skip[i]) {
@@ -418,14 +420,16 @@ SweepResult runSweep(const std::string& scenario_file, const SweepOptions& optio
   // the folder is checked and the journal opened before any case runs
   std::unique_ptr<StudyTable> table;
   if (!options.out_dir.empty())
-    table = std::make_unique<StudyTable>(options.out_dir, "results.csv", resultsColumns(options.grid), identity,
-                                         options.folder_mode, std::vector<std::string>{"sweep.json", "report.html"});
+    table = openStudyTableOnRank0([&] {
+      return std::make_unique<StudyTable>(options.out_dir, "results.csv", resultsColumns(options.grid), identity,
+                                          options.folder_mode, std::vector<std::string>{"sweep.json", "report.html"});
+    });
 
   // run, keeping each case's files if asked
   const std::filesystem::path dir(options.out_dir);
   RunCasesOptions run_opt;
   run_opt.jobs = options.jobs;
-  run_opt.progress = options.progress;
+  run_opt.progress = options.progress && !distributedActive();
   if (options.keep_cases && !options.out_dir.empty())
     run_opt.after_case = [&dir](int i, const Scenario& sc, const System& system, const RunResult& rr) {
       const std::filesystem::path case_dir = dir / "cases" / fmt::format("case_{:04d}", i);
@@ -443,6 +447,7 @@ SweepResult runSweep(const std::string& scenario_file, const SweepOptions& optio
   const auto t0 = std::chrono::steady_clock::now();
   StudyRun run = runStudyCases(scenarios, ids, params, table.get(), run_opt);
   sweep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (distributedRank() != 0) return sweep;  // rank 0 writes the files
   sweep.cases = std::move(run.cases);
   sweep.completed = run.completed;
   sweep.resumed = run.resumed;

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "snakesim/io/writers.hpp"
+#include "snakesim/studies/distributed.hpp"
 #include "snakesim/studies/interrupt.hpp"
 
 namespace snakesim {
@@ -142,9 +143,11 @@ TaguchiResult runTaguchi(const std::string& scenario_file, const TaguchiOptions&
                                ojson{{"overrides", sets}, {"factors", factors}, {"array", res.array.name}}};
   std::unique_ptr<StudyTable> table;
   if (!options.out_dir.empty())
-    table = std::make_unique<StudyTable>(
-        options.out_dir, "runs.csv", studyColumns("run", factor_keys), identity, options.folder_mode,
-        std::vector<std::string>{"design.csv", "anova.csv", "main_effects.csv", "optimum.json", "report.html"});
+    table = openStudyTableOnRank0([&] {
+      return std::make_unique<StudyTable>(
+          options.out_dir, "runs.csv", studyColumns("run", factor_keys), identity, options.folder_mode,
+          std::vector<std::string>{"design.csv", "anova.csv", "main_effects.csv", "optimum.json", "report.html"});
+    });
 
   // design.csv: run, each factor's level (1-based) and value
   auto design_csv = [&](bool with_response) {
@@ -165,8 +168,9 @@ TaguchiResult runTaguchi(const std::string& scenario_file, const TaguchiOptions&
   // ---- the runs
   RunCasesOptions run_opt;
   run_opt.jobs = options.jobs;
-  run_opt.progress = options.progress;
+  run_opt.progress = options.progress && !distributedActive();
   res.run = runStudyCases(scenarios, ids, params, table.get(), run_opt);
+  if (distributedRank() != 0) return res;  // rank 0 analyses and writes
   const ojson counts{{"runs", n_runs}, {"completed", res.run.completed}, {"failed", res.run.failed}};
   if (res.run.interrupted) {
     if (table) table->writeTable("interrupted", counts);

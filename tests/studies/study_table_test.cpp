@@ -256,5 +256,38 @@ TEST(StudyResume, ASweepWithFailedCasesExitsNonZeroAndSaysHowMany) {
   EXPECT_NE(slurp(dir / "child.err").find("2 of 3 cases did not complete"), std::string::npos) << slurp(dir / "child.err");
 }
 
+// ---- across MPI ranks -----------------------------------------------------------------
+
+#if SNAKESIM_HAS_MPI
+TEST(StudyMpi, TwoRanksWriteTheSingleProcessTableAndResume) {
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not on PATH";
+  const fs::path dir = scratch("mpi");
+  std::ofstream(dir / "case.yaml") << kCase;
+  ASSERT_EQ(run(dir, sweepArgs("single", "1")), 0) << slurp(dir / "child.err");
+  const std::string reference = slurp(dir / "single" / "results.csv");
+  const std::string mpirun = "cd '" + dir.string() + "' && mpirun -np 2 --oversubscribe --allow-run-as-root '" +
+                             std::string(SNAKESIM_BINARY) + "' ";
+  const std::string sweep = "sweep case.yaml --grid gait.alpha=0.3:0.6:0.1 --grid 'gait.K_n=[1, 2]' --jobs 1 --out ";
+  ASSERT_EQ(std::system((mpirun + sweep + "ranks > mpi.out 2> mpi.err").c_str()), 0) << slurp(dir / "mpi.err");
+  EXPECT_EQ(slurp(dir / "ranks" / "results.csv"), reference);
+  // rank 0 alone reports: one summary line
+  EXPECT_EQ(countLines(slurp(dir / "mpi.out")), 1) << slurp(dir / "mpi.out");
+  // resume across ranks of a journal cut short by hand (the first three cases kept)
+  fs::create_directories(dir / "cut");
+  fs::copy_file(dir / "ranks" / "study.json", dir / "cut" / "study.json");
+  std::istringstream journal(slurp(dir / "ranks" / "journal.csv"));
+  std::ofstream cut(dir / "cut" / "journal.csv");
+  std::string line;
+  for (int i = 0; i < 4 && std::getline(journal, line); ++i) cut << line << "\n";
+  cut.close();
+  ASSERT_EQ(std::system((mpirun + sweep + "cut --resume > mpi.out 2> mpi.err").c_str()), 0) << slurp(dir / "mpi.err");
+  EXPECT_EQ(slurp(dir / "cut" / "results.csv"), reference);
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "cut" / "sweep.json"))["resumed"].get<int>(), 3);
+  // bad input on every rank: exit 2, one message
+  EXPECT_NE(std::system((mpirun + sweep + "cut > mpi.out 2> mpi.err").c_str()), 0);
+  EXPECT_NE(slurp(dir / "mpi.err").find("is a used output folder"), std::string::npos) << slurp(dir / "mpi.err");
+}
+#endif
+
 }  // namespace
 }  // namespace snakesim

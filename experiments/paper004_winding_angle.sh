@@ -13,7 +13,7 @@
 # mu_t, one line per K_n). Two searches run at a time; a rerun reads back
 # what an earlier run finished (--resume).
 #
-#   experiments/paper004_winding_angle.sh
+#   experiments/paper004_winding_angle.sh [--docs]   (--docs: the table into docs/studies.md)
 set -eu
 cd "$(dirname "$0")/.."
 BIN=${SNAKESIM:-build/snakesim}
@@ -32,7 +32,14 @@ jobs | xargs -P 2 -L 1 sh -c '
     --maximise locomotive_efficiency --set gait.K_n=$kn \
     --set environment.ground.mu_n=$mun --set environment.ground.f_static_n=5 --set environment.ground.l_n=0 \
     --set environment.ground.mu_t=$mut --set environment.ground.f_static_t=0 --set environment.ground.l_t=0 \
-    --out "$dir" --resume > "$dir.log" 2>&1 || { echo "search failed: $dir (see $dir.log)"; exit 255; }
-  tail -2 "$dir.log" | head -1
+    --out "$dir" --resume > "$dir.log" 2>&1
+  code=$?
+  # exit 2 after running: the bracket does not bracket (search.json says bracketed: false)
+  if [ $code -ne 0 ] && [ $code -ne 2 ]; then echo "search failed: $dir (see $dir.log)"; exit 255; fi
+  echo "K_n $kn mu_t $mut mu_n $mun: $(grep "^best:" "$dir.log")"
 ' sh
-/usr/bin/python3 experiments/paper004_winding_angle_plot.py "$OUT"
+if [ "${1:-}" = "--docs" ]; then
+  /usr/bin/python3 experiments/paper004_winding_angle_plot.py "$OUT" --docs docs/studies.md
+else
+  /usr/bin/python3 experiments/paper004_winding_angle_plot.py "$OUT"
+fi

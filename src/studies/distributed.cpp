@@ -38,7 +38,10 @@ std::string encode(int index, const CaseResult& cr) {
   for (char& c : failure)
     if (c == '\n' || c == '\r') c = ' ';
   s += failure + "\n";
-  for (size_t i = 0; i < cr.metric_values.size(); ++i) s += (i ? "," : "") + formatNumber(cr.metric_values[i]);
+  for (size_t i = 0; i < cr.metric_values.size(); ++i) {
+    if (i) s.push_back(',');
+    s.append(formatNumber(cr.metric_values[i]));
+  }
   return s;
 }
 

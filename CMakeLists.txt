@@ -48,10 +48,32 @@ foreach(lib ${SNAKESIM_SUNDIALS_LIBS})
 endforeach()
 target_link_libraries(snakesim_lib PUBLIC snakesim_sundials)
 target_include_directories(snakesim_lib PRIVATE ${SUNDIALS_INCLUDE_DIR})
+# NLopt (Debian libnlopt-cxx-dev) for the derivative-free optimisers of `snakesim optimise` (src/studies/search.cpp)
+find_package(NLopt REQUIRED)
+if(TARGET NLopt::nlopt)
+  target_link_libraries(snakesim_lib PUBLIC NLopt::nlopt)
+else()
+  target_link_libraries(snakesim_lib PUBLIC NLopt::nlopt_cxx)
+endif()
 target_compile_options(snakesim_lib PRIVATE -Wall -Wextra -Wpedantic)
 # SNAKESIM_SOURCE_DIR (the experiments/ of this checkout) is for the tests of this build tree only
 target_compile_definitions(snakesim_lib PUBLIC $<BUILD_INTERFACE:SNAKESIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}">
                                         PRIVATE SNAKESIM_VERSION="${PROJECT_VERSION}")
+
+# MPI (Debian libopenmpi-dev), optional: `mpirun -np K snakesim sweep|taguchi ...` spreads a
+# study's cases over ranks (src/studies/distributed.cpp); without it studies run in one process.
+option(SNAKESIM_WITH_MPI "Build the MPI study runner when MPI is found" ON)
+if(SNAKESIM_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(SNAKESIM_WITH_MPI AND MPI_CXX_FOUND)
+  message(STATUS "snakesim: MPI found, studies can run across ranks")
+  target_link_libraries(snakesim_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_HAS_MPI=1)
+  find_program(SNAKESIM_MPIRUN NAMES mpirun mpiexec)
+else()
+  target_compile_definitions(snakesim_lib PUBLIC SNAKESIM_HAS_MPI=0)
+endif()
 
 # The command-line program.
 file(GLOB SNAKESIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
@@ -71,6 +93,14 @@ install(TARGETS snakesim_lib snakesim_sundials snakesim EXPORT snakesimTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/snakesim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT snakesimTargets NAMESPACE snakesim:: DESTINATION ${SNAKESIM_CMAKE_DIR})
+# the optional MPI dependency of the installed library
+if(SNAKESIM_WITH_MPI AND MPI_CXX_FOUND)
+  set(SNAKESIM_PKG_MPI TRUE)
+  set(SNAKESIM_PC_MPI " mpi-cxx")
+else()
+  set(SNAKESIM_PKG_MPI FALSE)
+  set(SNAKESIM_PC_MPI "")
+endif()
 configure_package_config_file(cmake/snakesimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/snakesimConfig.cmake
   INSTALL_DESTINATION ${SNAKESIM_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/snakesimConfigVersion.cmake

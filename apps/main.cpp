@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,11 @@
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/io/writers.hpp"
 #include "snakesim/sim/run_scenario.hpp"
+#include "snakesim/studies/distributed.hpp"
+#include "snakesim/studies/interrupt.hpp"
+#include "snakesim/studies/search.hpp"
 #include "snakesim/studies/sweep.hpp"
+#include "snakesim/studies/taguchi_study.hpp"
 
 #if __has_include("snakesim/io/report.hpp")
 #include "snakesim/io/report.hpp"
@@ -114,8 +119,10 @@ int cmdValidate(const std::string& file, const std::vector<std::string>& sets) {
 }
 
 int cmdSweep(const std::string& file, const std::vector<std::string>& grids, const std::vector<std::string>& sets,
-             const std::string& out, int jobs, bool keep_cases, bool with_report) {
+             const std::string& out, int jobs, bool keep_cases, bool with_report, FolderMode mode) {
+  installStudyInterruptHandlers();
   SweepOptions opt;
+  opt.folder_mode = mode;
   opt.overrides = parseOverrides(sets);
   for (const auto& g : grids) opt.grid.push_back(parseGrid(g));
   opt.out_dir = out;
@@ -124,8 +131,9 @@ int cmdSweep(const std::string& file, const std::vector<std::string>& grids, con
   opt.progress = stderrIsTerminal();
   const SweepResult res = runSweep(file, opt);
   const std::filesystem::path dir(out);
-  fmt::print("sweep: {} cases, {} completed, {} failed, {:.3g} s; wrote {} and {}\n", res.cases.size(), res.completed,
-             res.failed(), res.wall_time_s, (dir / "results.csv").string(), (dir / "sweep.json").string());
+  fmt::print("sweep: {} cases, {} completed, {} failed{}, {:.3g} s; wrote {} and {}\n", res.cases.size(), res.completed,
+             res.failed(), res.resumed ? fmt::format(" ({} read back by --resume)", res.resumed) : "", res.wall_time_s,
+             (dir / "results.csv").string(), (dir / "sweep.json").string());
   for (size_t i = 0; i < res.cases.size(); ++i) {
     if (res.cases[i].completed) continue;
     std::string values;
@@ -133,6 +141,11 @@ int cmdSweep(const std::string& file, const std::vector<std::string>& grids, con
     fmt::print(stderr, "snakesim: case {} ({}) did not complete: {}\n", i, values, res.cases[i].failure);
   }
   if (with_report) report(out);
+  if (res.failed() > 0) {
+    fmt::print(stderr, "snakesim: error: {} of {} cases did not complete (the failure column of {})\n",
+               res.failed(), res.cases.size(), (dir / "results.csv").string());
+    return kExitIncomplete;
+  }
   return kExitOk;
 }
 
@@ -153,9 +166,165 @@ int cmdExportMjcf(const std::string& file, const std::vector<std::string>& sets,
   return kExitOk;
 }
 
+struct TaguchiArgs {
+  std::vector<std::string> factors;
+  std::string response, goal = "smaller", array;
+  std::optional<double> target;
+};
+
+int cmdTaguchi(const std::string& file, const TaguchiArgs& a, const std::vector<std::string>& sets,
+               const std::string& out, int jobs, FolderMode mode) {
+  installStudyInterruptHandlers();
+  TaguchiOptions opt;
+  opt.overrides = parseOverrides(sets);
+  for (const auto& f : a.factors) opt.factors.push_back(parseFactor(f));
+  opt.response = a.response;
+  opt.goal = a.goal == "larger" ? SnGoal::Larger : a.goal == "nominal" ? SnGoal::Nominal : SnGoal::Smaller;
+  opt.target = a.target;
+  opt.array = a.array;
+  opt.out_dir = out;
+  opt.jobs = jobs;
+  opt.progress = stderrIsTerminal();
+  opt.folder_mode = mode;
+  const TaguchiResult res = runTaguchi(file, opt);
+  const std::filesystem::path dir(out);
+  fmt::print("taguchi: {} runs of {} ({} completed, {} failed{}); wrote {}\n", res.array.runs(), res.array.name,
+             res.run.completed, res.run.failed,
+             res.run.resumed ? fmt::format(", {} read back by --resume", res.run.resumed) : "", (dir / "runs.csv").string());
+  if (!res.analysed) {
+    fmt::print(stderr, "snakesim: error: {}\n", res.analysis_note);
+    return kExitIncomplete;
+  }
+  fmt::print("ANOVA of the S/N ratio (dB), {}-the-better on {}; {}\n", snGoalName(opt.goal), opt.response,
+             res.anova_sn.pooled_note);
+  fmt::print("  {:<24} {:>3} {:>12} {:>12} {:>12} {:>10} {:>8}\n", "source", "DF", "SS", "MS", "F", "p", "%");
+  for (const auto& r : res.anova_sn.rows)
+    fmt::print("  {:<24} {:>3} {:>12.6g} {:>12.6g} {:>12} {:>10} {:>8.4g}\n", r.source, r.df, r.ss, r.ms,
+               r.f ? fmt::format("{:.6g}", *r.f) : "", r.p ? fmt::format("{:.3g}", *r.p) : "", r.contribution_percent);
+  fmt::print("main effects (mean S/N per level, dB):\n");
+  for (const auto& e : res.effects) {
+    std::string levels;
+    for (size_t l = 0; l < e.values.size(); ++l) levels += fmt::format("  {}: {:.4f}", e.values[l], e.mean_sn[l]);
+    fmt::print("  {:<24}{}   (delta {:.4g}, rank {})\n", e.factor, levels, e.delta_sn, e.rank);
+  }
+  std::string best;
+  for (size_t f = 0; f < opt.factors.size(); ++f)
+    best += fmt::format("{}{}={}", best.empty() ? "" : " ", opt.factors[f].key, opt.factors[f].values[res.prediction.levels[f]]);
+  fmt::print("optimum: {}\n  predicted S/N {:.4f} dB{}; confirmation run: {} {}, S/N {:.4f} dB (run 1: {}, {:.4f} dB)\n", best,
+             res.prediction.predicted_sn,
+             res.prediction.predicted_response_from_sn ? fmt::format(" ({} {:.6g})", opt.response, *res.prediction.predicted_response_from_sn) : "",
+             opt.response, number(res.confirmed_response), res.confirmed_sn, number(res.response[0]), res.sn[0]);
+  fmt::print("files: design.csv, runs.csv, anova.csv, main_effects.csv, optimum.json in {}\n", out);
+  if (!res.confirmation.completed) {
+    fmt::print(stderr, "snakesim: error: the confirmation run did not complete: {}\n", res.confirmation.failure);
+    return kExitIncomplete;
+  }
+  return kExitOk;
+}
+
+struct SearchArgs {
+  std::string key, bracket, maximise, minimise, method = "bobyqa";
+  double tol = 1e-3;
+  std::vector<std::string> keys, constraints;
+  int budget = 100;
+  unsigned long seed = 1;
+};
+
+// The common part of search and optimise: metric and direction, folder, --set.
+SearchOptions searchOptions(const SearchArgs& a, const std::vector<std::string>& sets, const std::string& out,
+                            FolderMode mode) {
+  if (a.maximise.empty() == a.minimise.empty())
+    throw InputError("--maximise", 0, "", "give one of --maximise METRIC or --minimise METRIC");
+  SearchOptions o;
+  o.overrides = parseOverrides(sets);
+  o.maximise = !a.maximise.empty();
+  o.metric = o.maximise ? a.maximise : a.minimise;
+  o.out_dir = out;
+  o.folder_mode = mode;
+  o.progress = stderrIsTerminal();
+  return o;
+}
+
+void printBest(const SearchResult& res, const std::vector<std::string>& keys, const SearchOptions& o,
+               const std::string& out, const std::string& summary) {
+  const int m = metricIndex(o.metric, "--maximise");
+  fmt::print("{} evaluations ({} read back by --resume): {}\n", res.cases.size(), res.resumed, res.stop_reason);
+  if (res.best < 0) {
+    fmt::print("no evaluation completed{}\n", o.constraints.empty() ? "" : " within the constraints");
+    return;
+  }
+  std::string at;
+  for (size_t i = 0; i < keys.size(); ++i) at += fmt::format("{}{}={}", at.empty() ? "" : " ", keys[i], formatNumber(res.points[res.best][i]));
+  fmt::print("best: {} gives {} = {} (evaluation {})\n", at, o.metric, formatNumber(res.cases[res.best].metric_values[m]),
+             res.best + 1);
+  const std::filesystem::path dir(out);
+  fmt::print("files: {}, {}, {}\n", (dir / "runs.csv").string(), (dir / summary).string(), (dir / "best.yaml").string());
+}
+
+int cmdSearch(const std::string& file, const SearchArgs& a, const std::vector<std::string>& sets, const std::string& out,
+              FolderMode mode) {
+  installStudyInterruptHandlers();
+  SearchOptions o = searchOptions(a, sets, out, mode);
+  o.key = parseOverride(a.key + "=0", "--key").key;
+  const size_t comma = a.bracket.find(',');
+  char* end = nullptr;
+  bool ok = comma != std::string::npos;
+  if (ok) {
+    const std::string lo = a.bracket.substr(0, comma), hi = a.bracket.substr(comma + 1);
+    o.bracket_lo = std::strtod(lo.c_str(), &end);
+    ok = !lo.empty() && *end == '\0' && std::isfinite(o.bracket_lo);
+    o.bracket_hi = std::strtod(hi.c_str(), &end);
+    ok = ok && !hi.empty() && *end == '\0' && std::isfinite(o.bracket_hi);
+  }
+  if (!ok) throw InputError("--bracket", 0, "", fmt::format("expected a,b (two numbers); got '{}'", a.bracket));
+  o.tol = a.tol;
+  const SearchResult res = runGoldenSectionSearch(file, o);
+  fmt::print("search: golden-section on {} in [{}, {}], tol {}\n", o.key, formatNumber(o.bracket_lo),
+             formatNumber(o.bracket_hi), formatNumber(o.tol));
+  printBest(res, {o.key}, o, out, "search.json");
+  if (!res.bracketed) {
+    fmt::print(stderr,
+               "snakesim: error: --bracket: {},{} does not bracket an interior {} of {}: neither interior point beats "
+               "both ends (the 4 evaluations are in {}); widen or move the bracket\n",
+               formatNumber(o.bracket_lo), formatNumber(o.bracket_hi), o.maximise ? "maximum" : "minimum", o.metric,
+               (std::filesystem::path(out) / "runs.csv").string());
+    return kExitBadInput;
+  }
+  return res.best < 0 ? kExitIncomplete : kExitOk;
+}
+
+int cmdOptimise(const std::string& file, const SearchArgs& a, const std::vector<std::string>& sets,
+                const std::string& out, FolderMode mode) {
+  installStudyInterruptHandlers();
+  SearchOptions o = searchOptions(a, sets, out, mode);
+  const auto method = optimiseMethodByName(a.method);
+  if (!method)
+    throw InputError("--method", 0, a.method, "unknown method; one of bobyqa, neldermead, cobyla, crs2, isres");
+  o.method = *method;
+  for (const auto& k : a.keys) o.keys.push_back(parseKeyBounds(k));
+  for (const auto& c : a.constraints) o.constraints.push_back(parseConstraint(c));
+  o.budget = a.budget;
+  o.seed = a.seed;
+  const SearchResult res = runOptimisation(file, o);
+  std::vector<std::string> keys;
+  for (const auto& k : o.keys) keys.push_back(k.key);
+  fmt::print("optimise: {} over {} key(s), budget {}, seed {}\n", optimiseMethodName(o.method), keys.size(), o.budget, o.seed);
+  printBest(res, keys, o, out, "optimise.json");
+  return res.best < 0 ? kExitIncomplete : kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // under mpirun/srun: one rank 0 that writes and reports, the others run cases quietly
+  initDistributed(&argc, &argv);
+  struct Finalize {
+    ~Finalize() { finalizeDistributed(); }
+  } finalize;
+  // (their errors still reach the terminal through a copy of stderr)
+  const int worker_stderr = distributedRank() != 0 ? ::dup(STDERR_FILENO) : -1;
+  if (distributedRank() != 0 && (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)))
+    return kExitError;
   CLI::App app{"snakesim: simulator for planar snake robots"};
   app.require_subcommand(1);
   app.set_version_flag("--version", snakesimVersion());
@@ -190,6 +359,63 @@ int main(int argc, char** argv) {
   sweep->add_option("--jobs", jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
   sweep->add_flag("--keep-cases", keep_cases, "keep each case's files under DIR/cases/case_NNNN/");
   sweep->add_flag("--report", with_report, "also write DIR/report.html");
+  bool resume = false, force = false;
+  auto add_folder_flags = [&](CLI::App* cmd) {
+    auto* r = cmd->add_flag("--resume", resume, "continue the same study in a used DIR (finished cases are kept)");
+    cmd->add_flag("--force", force, "remove the study files in a used DIR and start over")->excludes(r);
+  };
+  add_folder_flags(sweep);
+
+  TaguchiArgs tg;
+  CLI::App* taguchi = app.add_subcommand("taguchi", "Taguchi design: orthogonal array, S/N, ANOVA, optimum and its confirmation run");
+  taguchi->add_option("scenario", file, "scenario file (YAML)")->required();
+  taguchi->add_option("--factor", tg.factors, "key.path=v1,v2,... (2-4 levels); repeatable, in column order")
+      ->type_name("KEY=LEVELS")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->required();
+  taguchi->add_option("--response", tg.response, "the metric analysed (a summary.json metric name)")->required();
+  taguchi->add_option("--goal", tg.goal, "smaller | larger | nominal (the-better / the-best)")
+      ->check(CLI::IsMember({"smaller", "larger", "nominal"}));
+  taguchi->add_option("--target", tg.target, "the nominal response (with --goal nominal)");
+  taguchi->add_option("--array", tg.array, "force an array: L4 L8 L9 L16 L16(4^5) L18 L27 L32");
+  add_sets(taguchi);
+  taguchi->add_option("--out", out, "output folder")->required();
+  taguchi->add_option("--jobs", jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  add_folder_flags(taguchi);
+
+  SearchArgs sa;
+  auto add_direction = [&](CLI::App* cmd) {
+    auto* mx = cmd->add_option("--maximise", sa.maximise, "the metric to maximise");
+    cmd->add_option("--minimise", sa.minimise, "the metric to minimise")->excludes(mx);
+  };
+  CLI::App* search = app.add_subcommand("search", "golden-section search on one scalar key");
+  search->add_option("scenario", file, "scenario file (YAML)")->required();
+  search->add_option("--key", sa.key, "the scenario key searched")->required();
+  search->add_option("--bracket", sa.bracket, "a,b: the interval searched")->required();
+  add_direction(search);
+  search->add_option("--tol", sa.tol, "stop when the bracket is narrower than this (default 1e-3)");
+  add_sets(search);
+  search->add_option("--out", out, "output folder: runs.csv, search.json, best.yaml")->required();
+  add_folder_flags(search);
+
+  CLI::App* optimise_cmd = app.add_subcommand("optimise", "NLopt derivative-free optimisation over scenario keys");
+  optimise_cmd->add_option("scenario", file, "scenario file (YAML)")->required();
+  optimise_cmd->add_option("--method", sa.method, "bobyqa (default), neldermead, cobyla, crs2, isres");
+  optimise_cmd->add_option("--key", sa.keys, "key.path=lower:upper; repeatable")
+      ->type_name("KEY=LO:HI")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->required();
+  add_direction(optimise_cmd);
+  optimise_cmd->add_option("--constraint", sa.constraints, "metric<=value or metric>=value (cobyla, isres); repeatable")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  optimise_cmd->add_option("--budget", sa.budget, "evaluations at most (default 100)");
+  optimise_cmd->add_option("--seed", sa.seed, "seed of the stochastic methods (crs2, isres; default 1)");
+  add_sets(optimise_cmd);
+  optimise_cmd->add_option("--out", out, "output folder: runs.csv, optimise.json, best.yaml")->required();
+  add_folder_flags(optimise_cmd);
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", file, "scenario file (YAML)")->required();
@@ -218,23 +444,46 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  const FolderMode folder_mode = resume ? FolderMode::Resume : force ? FolderMode::Force : FolderMode::Fresh;
+  const bool rank_0 = distributedRank() == 0;
   try {
+    if (!rank_0) {
+      // the other ranks run their share of the cases; rank 0 reports and sets the exit code
+      if (sweep->parsed()) cmdSweep(file, grids, sets, out, jobs, keep_cases, false, folder_mode);
+      if (taguchi->parsed()) cmdTaguchi(file, tg, sets, out, jobs, folder_mode);
+      if (search->parsed()) cmdSearch(file, sa, sets, out, folder_mode);
+      if (optimise_cmd->parsed()) cmdOptimise(file, sa, sets, out, folder_mode);
+      return kExitOk;
+    }
     if (run->parsed()) return cmdRun(file, sets, out, with_report);
-    if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report);
+    if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report, folder_mode);
     if (validate->parsed()) return cmdValidate(file, sets);
     if (keys->parsed()) {
       fmt::print("{}", scenarioKeysText(markdown));
       return kExitOk;
     }
     if (export_mjcf->parsed()) return cmdExportMjcf(file, sets, out);
+    if (taguchi->parsed()) return cmdTaguchi(file, tg, sets, out, jobs, folder_mode);
+    if (search->parsed()) return cmdSearch(file, sa, sets, out, folder_mode);
+    if (optimise_cmd->parsed()) return cmdOptimise(file, sa, sets, out, folder_mode);
     if (report_cmd->parsed()) {
       report(report_dir);
       return kExitOk;
     }
+  } catch (const StudyRefusedOnRank0&) {
+    return kExitBadInput;  // rank 0 says why
   } catch (const InputError& e) {
-    fmt::print(stderr, "snakesim: error: {}\n", e.what());
+    if (rank_0) fmt::print(stderr, "snakesim: error: {}\n", e.what());
     return kExitBadInput;
+  } catch (const StudyInterrupted& e) {
+    fmt::print(stderr, "\nsnakesim: {}\n", e.what());
+    return 128 + e.signalNumber();
   } catch (const std::exception& e) {
+    if (!rank_0) {
+      const std::string line = fmt::format("snakesim (rank {}): error: {}\n", distributedRank(), e.what());
+      if (::write(worker_stderr, line.data(), line.size()) < 0) return kExitError;
+      return kExitError;
+    }
     fmt::print(stderr, "snakesim: error: {}\n", e.what());
     return kExitError;
   }

@@ -10,6 +10,7 @@ namespace {
 // articulated inertia unprojected and carry their known acceleration inward.
 template <bool kHybrid>
 void abaImpl(const Model& model, Data& data, const Eigen::VectorXd* qacc_in, Eigen::VectorXd* tau_out) {
+  SNAKESIM_DEBUG_CHECK(model, data);
   const int nb = model.nbody;
   // pass 1 (outward kinematics done by forwardKinematics): initialise
   // articulated inertia and bias force, p_i = v_i x* I_i v_i - f_ext_i

@@ -5,6 +5,7 @@
 namespace snakesim {
 
 void forwardKinematics(const Model& model, Data& data) {
+  SNAKESIM_DEBUG_CHECK(model, data);
   for (int i = 0; i < model.nbody; ++i) {
     const int p = model.parent[i];
     const Transform2& T = model.X_tree[i];

@@ -1,10 +1,15 @@
 #include "snakesim/dynamics/rnea.hpp"
 
+#include <stdexcept>
+
 #include "snakesim/dynamics/kinematics.hpp"
 
 namespace snakesim {
 
 void rnea(const Model& model, Data& data, const Eigen::VectorXd& qacc, Eigen::VectorXd& tau) {
+  check(model, data);
+  if (qacc.size() != model.nv || tau.size() != model.nv)
+    throw std::invalid_argument("rnea: qacc and tau must have nv entries");
   const int nb = model.nbody;
   const Vec3 a_world(0.0, -model.gravity.x(), -model.gravity.y());
   // outward: a_i = iX_p a_p + S_i qdd_i + c_i; f_i = I a_i + v x* I_rigid v - f_ext

@@ -54,7 +54,6 @@ void check(const Model& model, const Data& data) {
   const auto nb = static_cast<size_t>(model.nbody);
   need(data.q.size() == nv && data.v.size() == nv && data.qacc.size() == nv, "q, v, qacc must have nv entries");
   need(data.qfrc_actuator.size() == nv && data.qfrc_passive.size() == nv, "qfrc_actuator, qfrc_passive must have nv entries");
-  need(data.act.size() == model.na && data.act_dot.size() == model.na, "act, act_dot must have model.na entries");
   need(data.f_ext.size() == nb && data.X_world.size() == nb && data.V.size() == nb && data.IA.size() == nb &&
            data.prescribed.size() == nb,
        "body arrays must have nbody entries");

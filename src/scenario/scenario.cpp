@@ -57,6 +57,10 @@ bool within(double v, Bound b) { return b == Bound::kAny || (b == Bound::kPositi
 
 // A plain (unquoted, untagged) scalar.
 bool isPlain(const YAML::Node& n) { return n.IsDefined() && n.IsScalar() && (n.Tag() == "?" || n.Tag().empty()); }
+// A name: plain, quoted or tagged as a string (a custom tag is refused).
+bool isName(const YAML::Node& n) {
+  return isPlain(n) || (n.IsDefined() && n.IsScalar() && (n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str"));
+}
 
 // The archive that reads one YAML map of the scenario into a struct.
 class Reader final : public Archive {
@@ -147,7 +151,7 @@ class Reader final : public Archive {
     const YAML::Node n = get(key);
     if (n.IsDefined()) {
       if (n.IsNull()) value.clear();
-      else if (!n.IsScalar()) fail(key, fmt::format("expected text, got {}", describe(n)));
+      else if (!n.IsScalar() || !isName(n)) fail(key, fmt::format("expected text, got {}", describe(n)));
       else value = n.Scalar();
       if (const std::string why = badText(value); !why.empty()) fail(key, why);
     }
@@ -159,7 +163,7 @@ class Reader final : public Archive {
     known(key);
     const YAML::Node n = get(key);
     if (n.IsDefined()) {
-      if (!n.IsScalar() || n.IsNull() || !isPlain(n))
+      if (!n.IsScalar() || n.IsNull() || !isName(n))
         fail(key, fmt::format("expected one of {}, got {}", join(options, " | "), describe(n)));
       value = n.Scalar();
       if (std::find(options.begin(), options.end(), value) == options.end())
@@ -179,7 +183,7 @@ class Reader final : public Archive {
       writeList(key, value, keyword);
       return;
     }
-    if (isPlain(v) && !keyword.empty() && v.Scalar() == keyword) {
+    if (isName(v) && !keyword.empty() && v.Scalar() == keyword) {
       value.clear();
       out_[key] = keyword;
       return;
@@ -218,7 +222,7 @@ class Reader final : public Archive {
                  const KeyInfo& info) override {
     known(key);
     const YAML::Node v = get(key);
-    if (!v.IsDefined() || v.IsNull() || (isPlain(v) && v.Scalar() == keyword)) {
+    if (!v.IsDefined() || v.IsNull() || (isName(v) && v.Scalar() == keyword)) {
       if (v.IsDefined()) value.reset();
       if (!value) {
         out_[key] = keyword;
@@ -411,7 +415,8 @@ const std::vector<std::string> kTopKeys = {"name",       "description", "model",
 
 // Loads one YAML document, turning syntax errors into InputError.
 YAML::Node loadDocument(const std::string& text, const std::string& file) {
-  if (const std::string why = badUtf8(text); !why.empty()) throw InputError(file, 0, "", why);
+  size_t at = 0;
+  if (const std::string why = badUtf8(text, &at); !why.empty()) throw InputError(file, lineAt(text, at), "", why);
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAll(text);

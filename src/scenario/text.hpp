@@ -94,9 +94,14 @@ inline std::string printable(const std::string& s) {
   return out;
 }
 
-// "" when s is valid UTF-8, else what is wrong (with the byte offset).
-inline std::string badUtf8(const std::string& s) {
+// "" when s is valid UTF-8, else what is wrong (with the byte offset, also
+// stored in *where when given).
+inline std::string badUtf8(const std::string& s, size_t* where = nullptr) {
   size_t i = 0;
+  auto bad = [&](size_t at, std::string what) {
+    if (where) *where = at;
+    return what;
+  };
   while (i < s.size()) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
     int n = 0;
@@ -105,20 +110,25 @@ inline std::string badUtf8(const std::string& s) {
     else if ((c & 0xe0) == 0xc0) n = 1, cp = c & 0x1f;
     else if ((c & 0xf0) == 0xe0) n = 2, cp = c & 0x0f;
     else if ((c & 0xf8) == 0xf0) n = 3, cp = c & 0x07;
-    else return fmt::format("not valid UTF-8 text (byte {} is 0x{:02x})", i, c);
+    else return bad(i, fmt::format("not valid UTF-8 text (byte {} is 0x{:02x})", i, c));
     for (int k = 1; k <= n; ++k) {
-      if (i + k >= s.size()) return fmt::format("not valid UTF-8 text (byte {} starts a character that is cut off)", i);
+      if (i + k >= s.size()) return bad(i, fmt::format("not valid UTF-8 text (byte {} starts a character that is cut off)", i));
       const unsigned char d = static_cast<unsigned char>(s[i + k]);
-      if ((d & 0xc0) != 0x80) return fmt::format("not valid UTF-8 text (byte {} is 0x{:02x})", i + k, d);
+      if ((d & 0xc0) != 0x80) return bad(i + k, fmt::format("not valid UTF-8 text (byte {} is 0x{:02x})", i + k, d));
       cp = (cp << 6) | (d & 0x3f);
     }
     // overlong forms, surrogates and code points beyond U+10FFFF
     if ((n == 1 && cp < 0x80) || (n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000) || cp > 0x10ffff ||
         (cp >= 0xd800 && cp <= 0xdfff))
-      return fmt::format("not valid UTF-8 text (byte {} starts an invalid character)", i);
+      return bad(i, fmt::format("not valid UTF-8 text (byte {} starts an invalid character)", i));
     i += static_cast<size_t>(n) + 1;
   }
   return "";
+}
+
+// 1-based line of byte `offset` in s.
+inline int lineAt(const std::string& s, size_t offset) {
+  return 1 + static_cast<int>(std::count(s.begin(), s.begin() + static_cast<long>(std::min(offset, s.size())), '\n'));
 }
 
 // "" when s is text a scenario may hold (valid UTF-8, no control characters

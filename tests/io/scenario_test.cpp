@@ -586,3 +586,36 @@ TEST(ScenarioBadInput, LineNumbersComeFromTheFileOnDisk) {
 
 }  // namespace
 }  // namespace snakesim
+
+namespace snakesim {
+namespace {
+
+// Quoted numbers are refused, quoted names are not: YAML users quote text.
+TEST(Scenario, QuotedNamesAndKeywordsAreText) {
+  const Scenario s = parseScenario(
+      "name: \"quoted\"\nrobot: {links: 3, link_inertia: 'rod'}\ngait: {type: \"sinusoid\", pattern: 'eel_like'}\n",
+      "q.yaml");
+  EXPECT_EQ(s.name, "quoted");
+  EXPECT_TRUE(s.robot.inertia.empty());
+  EXPECT_EQ(s.gait.get<SinusoidGait>().scaling, SinusoidGait::Scaling::kEelLike);
+  EXPECT_THROW(parseScenario("gait: {alpha: \"0.5\"}\n", "q.yaml"), InputError);
+}
+
+// Every section keeps the reader's promise (issue 9): duplicate keys are
+// refused in the terrain, water and actuator sections as in the core ones.
+TEST(Scenario, DuplicateKeysAreRefusedInEverySection) {
+  for (const char* yaml :
+       {"robot: {plane: vertical}\nenvironment: {ground: {model: none}, terrain: {contact: {k: 1000, k: -5}}}\n",
+        "environment: {ground: {model: none}, water: {c_t: 0.2, c_t: 0.3}}\n",
+        "robot: {actuators: {type: series_elastic, gear: 100, gear: 10}}\n"}) {
+    try {
+      parseScenario(yaml, "dup.yaml");
+      ADD_FAILURE() << yaml << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("duplicate key"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace snakesim

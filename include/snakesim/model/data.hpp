@@ -67,7 +67,16 @@ struct Data {
 };
 
 /// Throws std::invalid_argument naming the first array whose size does not
-/// match the model (Pinocchio's model.check(data)).
+/// match the model (Pinocchio's model.check(data)): state, inputs, body
+/// arrays and the joint reference (act belongs to the System, model.na).
+/// crba and rnea call it at entry; aba, abaHybrid and forwardKinematics, on
+/// the hot path, in debug builds only (SNAKESIM_DEBUG_CHECK).
 void check(const Model& model, const Data& data);
+
+#ifdef NDEBUG
+#define SNAKESIM_DEBUG_CHECK(model, data) ((void)0)
+#else
+#define SNAKESIM_DEBUG_CHECK(model, data) ::snakesim::check(model, data)
+#endif
 
 }  // namespace snakesim

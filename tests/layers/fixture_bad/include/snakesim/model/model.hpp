@@ -1,0 +1,3 @@
+#pragma once
+// A deliberate upward include (model -> sim): check_layers must reject it.
+#include "snakesim/sim/simulate.hpp"

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "snakesim/actuators/muscle_fit.hpp"
 #include "snakesim/io/mjcf.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/io/writers.hpp"
@@ -107,6 +108,27 @@ int cmdRun(const std::string& file, const std::vector<std::string>& sets, std::s
                rr.failure, (dir / "summary.json").string());
     return kExitIncomplete;
   }
+  return kExitOk;
+}
+
+// Fits paper 003 eqs 34-37 to a lab's measurements (actuators/muscle_fit.hpp).
+int cmdFitMuscle(const std::string& csv, const std::string& out) {
+  MuscleFitResult fit;
+  try {
+    fit = fitMuscleFile(csv, out);
+  } catch (const MuscleFitError& e) {
+    fmt::print(stderr, "snakesim: error: {}\n", e.what());
+    return kExitBadInput;
+  }
+  fmt::print("fit-muscle: {} rows, {} force levels (paper 003 eqs 34-37, L in mm, P in kPa)\n", fit.rows,
+             fit.levels.size());
+  for (const auto& [name, e] : {std::pair{"two-stage", &fit.two_stage}, std::pair{"nonlinear", &fit.nonlinear}})
+    fmt::print("  {:<10} a {:.5g} +- {:.2g}  b {:.5g} +- {:.2g}  c {:.5g} +- {:.2g}  d {:.5g} +- {:.2g}  "
+               "RMSE {:.4g} N  NRMSE {:.2f} %\n",
+               name, e->model.a, e->se_a, e->model.b, e->se_b, e->model.c, e->se_c, e->model.d, e->se_d, e->rmse_N,
+               100.0 * e->nrmse);
+  fmt::print("  files: {}, {}\n", (std::filesystem::path(out) / "muscle_fit.json").string(),
+             (std::filesystem::path(out) / "muscle_fit.csv").string());
   return kExitOk;
 }
 
@@ -432,6 +454,12 @@ int main(int argc, char** argv) {
   export_mjcf->add_option("-o,--out", out, "output file, e.g. robot.xml")->required();
   add_sets(export_mjcf);
 
+  std::string fit_csv;
+  CLI::App* fit_cmd = app.add_subcommand(
+      "fit-muscle", "fit paper 003's muscle model (eqs 34-37) to force_N, pressure_Pa, length_m measurements");
+  fit_cmd->add_option("data", fit_csv, "CSV with the columns force_N, pressure_Pa, length_m")->required();
+  fit_cmd->add_option("--out", out, "output folder: muscle_fit.json, muscle_fit.csv")->required();
+
   std::string report_dir;
   CLI::App* report_cmd = app.add_subcommand("report", "write DIR/report.html for a run or sweep folder");
   report_cmd->add_option("dir", report_dir, "a run or sweep output folder")->required();
@@ -463,6 +491,7 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     if (export_mjcf->parsed()) return cmdExportMjcf(file, sets, out);
+    if (fit_cmd->parsed()) return cmdFitMuscle(fit_csv, out);
     if (taguchi->parsed()) return cmdTaguchi(file, tg, sets, out, jobs, folder_mode);
     if (search->parsed()) return cmdSearch(file, sa, sets, out, folder_mode);
     if (optimise_cmd->parsed()) return cmdOptimise(file, sa, sets, out, folder_mode);

@@ -2,6 +2,7 @@
 // Adding one: a file with its parameter struct, describe() and force
 // element, and one entry here.
 #include "snakesim/actuators/actuator.hpp"
+#include "snakesim/actuators/pneumatic_muscle.hpp"
 #include "snakesim/actuators/series_elastic.hpp"
 
 namespace snakesim {
@@ -29,6 +30,15 @@ Registry<ActuatorEntry>& actuatorRegistry() {
           std::make_unique<SeriesElasticSpring>(std::vector<double>{s.stiffness}, std::vector<double>{s.damping}));
     };
     r.add(std::move(sea));
+    ActuatorEntry pam;
+    pam.tag = PneumaticMuscleParams::kTag;
+    pam.meaning = "antagonistic pneumatic muscle pairs on valves, point forces on the links (paper 003 eqs 1-6, 22-25, 34-37)";
+    describeWith<PneumaticMuscleParams>(pam);
+    pam.install = [](const std::any& p, Model& model, std::vector<std::unique_ptr<ForceElement>>& elements) {
+      elements.push_back(
+          std::make_unique<PneumaticMuscles>(std::any_cast<const PneumaticMuscleParams&>(p), model.njoint()));
+    };
+    r.add(std::move(pam));
     return r;
   }();
   return registry;

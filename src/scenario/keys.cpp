@@ -81,6 +81,10 @@ class Lister final : public Archive {
                  const KeyInfo& info) override {
     row(key, keyword + " or list [x, y] (non-zero)", info, v ? fmt::format("[{}, {}]", num(v->x()), num(v->y())) : keyword);
   }
+  void rows(const std::string& key, std::vector<std::vector<double>>& v, int, const char* what,
+            const KeyInfo& info) override {
+    row(key, fmt::format("list of rows [{}]", what), info, v.empty() ? "none" : fmt::format("{} rows", v.size()));
+  }
   void polygons(const std::string& key, std::vector<std::vector<Vec2>>&, const KeyInfo& info) override {
     row(key, "list of closed polygons [[x, y], ...]", info, "none");
   }

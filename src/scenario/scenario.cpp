@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "snakesim/actuators/pneumatic_muscle.hpp"
 #include "text.hpp"
 
 namespace snakesim {
@@ -232,6 +233,35 @@ class Reader final : public Archive {
     const Vec2 e(xy[0], xy[1]);
     if (!(e.norm() > 0.0)) fail(key, "must be a non-zero direction [x, y]");
     value = e.normalized();
+  }
+
+  void rows(const std::string& key, std::vector<std::vector<double>>& value, int width, const char* what,
+            const KeyInfo& info) override {
+    known(key);
+    const YAML::Node rs = get(key);
+    if (rs.IsDefined() && !rs.IsNull()) {
+      if (!rs.IsSequence()) fail(key, fmt::format("expected a list of rows [{}], got {}", what, describe(rs)));
+      value.clear();
+      for (size_t k = 0; k < rs.size(); ++k) {
+        const std::string path = fmt::format("{}[{}]", sub(key), k);
+        const YAML::Node r = rs[k];
+        if (lineOf(r) > 0) src_.lines[path] = lineOf(r);
+        if (!r.IsSequence() || static_cast<int>(r.size()) != width)
+          failAtLine(path, lineOf(r), fmt::format("expected a row of {} numbers ({}), got {}", width, what, describe(r)));
+        std::vector<double> row;
+        for (size_t i = 0; i < r.size(); ++i)
+          row.push_back(toNumber(fmt::format("{}[{}]", path, i), r[i], Bound::kAny, info.unit, lineOf(r[i])));
+        value.push_back(std::move(row));
+      }
+    }
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& row : value) {
+      YAML::Node l(YAML::NodeType::Sequence);
+      for (double x : row) l.push_back(num(x));
+      l.SetStyle(YAML::EmitterStyle::Flow);
+      out.push_back(l);
+    }
+    out_[key] = out;
   }
 
   void polygons(const std::string& key, std::vector<std::vector<Vec2>>& value, const KeyInfo&) override {
@@ -594,6 +624,32 @@ void validate(const Scenario& sc) {
   const ControllerEntry& ce = controllerRegistry().at(controllerTag(sc));
   const ControlUse use{sc.gait.tag, ge.output, actuatorRegistry().at(sc.actuators.tag).rotors};
   if (const std::string why = ce.check(use); !why.empty()) mismatch("gait.type", "controller.type", why);
+  // pneumatic muscles (paper 003) take their commands from their own valves:
+  // no gait reference and no controller torque on top of them
+  if (sc.actuators.tag == PneumaticMuscleParams::kTag) {
+    if (sc.gait.tag != NoGait::kTag)
+      mismatch("robot.actuators.type", "gait.type",
+               fmt::format("pneumatic_muscle joints follow their valve schedule (robot.actuators.valves), not gait '{}': "
+                           "set gait.type: none",
+                           sc.gait.tag));
+    if (controllerTag(sc) != OpenLoopControl::kTag)
+      mismatch("robot.actuators.type", "controller.type",
+               fmt::format("pneumatic_muscle joints take no controller torques (controller '{}'): set controller.type: "
+                           "open_loop",
+                           controllerTag(sc)));
+    // an inner link carries the attachments of two joints at a = h2 - l sin(alpha) from each end (paper 003 eqs 1-2)
+    const auto& mp = sc.actuators.get<PneumaticMuscleParams>();
+    const double a = mp.geometry.h2 - mp.geometry.l * std::sin(mp.geometry.alpha);
+    for (int i = 0; i < sc.robot.links; ++i) {
+      const double h1 = sc.robot.length.size() == 1 ? sc.robot.length[0] : sc.robot.length.at(i);
+      const bool inner = i > 0 && i + 1 < sc.robot.links;
+      if (!(h1 > (inner ? 2.0 * a : a)))
+        src.fail("robot.link_length",
+                 fmt::format("link {} ({} m) is too short for the muscle attachments at h2 - l sin(alpha) = {} m from "
+                             "{} (robot.actuators.geometry)",
+                             i + 1, h1, a, inner ? "each end" : "the joint"));
+    }
+  }
   // a per-joint list (pedal wave eta, adaptive Pi_n) has N-1 entries
   // (checked by the reader against robot.links)
   // integrator against the run

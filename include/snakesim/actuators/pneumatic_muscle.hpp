@@ -165,6 +165,7 @@ struct MuscleValveTable {
 };
 
 struct PneumaticMuscleParams {
+  static constexpr const char* kTag = "pneumatic_muscle";  ///< robot.actuators.type
   MuscleGeometry geometry;
   MuscleForceModel force;
   /// m, unpressurised length at phi = 0, only checked against the geometry
@@ -180,6 +181,13 @@ struct PneumaticMuscleParams {
   MuscleValveTable table;
   double preload_force = 0.0;         ///< N, kProportional: tension at the reference length
 };
+
+class Archive;
+/// The scenario keys of robot.actuators for type pneumatic_muscle (docs/muscle.md):
+/// geometry (from the contraction 60.0 -> 46.7 mm at 30 deg, or h2 and w),
+/// force_model, supply_pressure, time_constant, end stops and valves; then
+/// validatePneumaticMuscleParams for robot.links, reported at the scenario key.
+void describe(Archive& a, PneumaticMuscleParams& p);
 
 /// "" or "KEY: what" for the whole parameter set, for a robot with njoint
 /// joints (table width 2 njoint, time-ordered rows, supply pressure inside

@@ -75,6 +75,11 @@ class Archive {
   /// `keyword` (value empty) or a list [x, y] (value set).
   virtual void direction(const std::string& key, std::optional<Vec2>& value, const std::string& keyword,
                          const KeyInfo& info) = 0;
+  /// A list of rows, each a list of `width` numbers (`what` names them, e.g.
+  /// "t s, 1L, 1R, ..."); empty when absent. The reader records each row's
+  /// line, so fail(key + "[k]", ...) names row k (0-based) at its own line.
+  virtual void rows(const std::string& key, std::vector<std::vector<double>>& value, int width, const char* what,
+                    const KeyInfo& info) = 0;
   /// A list of closed polygons, each a list of [x, y] vertices (m).
   virtual void polygons(const std::string& key, std::vector<std::vector<Vec2>>& value, const KeyInfo& info) = 0;
   /// A nested map, described by `body` (absent or empty: all defaults).

@@ -1,17 +1,14 @@
-# Paper 003 (Lopez & Haghshenas-Jaryani, "A muscle-driven mechanism for
-# locomotion of snake-robots"), Fig. 27: a six-link snake with five
-# antagonistic pairs of pneumatic artificial muscles, on/off valves switched
-# in a travelling sequence, creeps about 100 mm in 36 s.
+# Paper 003, Fig. 10: the valve sequence written as a table of states, the
+# form a lab types in from its controller's activation table (valve command
+# (b) of issue 11).
 #
-# DRAFT (issue 11): the keys under robot.actuators are proposed here and
-# documented in docs/muscle.md; the scenario reader does not read them yet,
-# so the file lives in experiments/drafts/ (CliValidate.EveryExperimentFileIsValid
-# validates every experiments/*.yaml); move it up once the keys are wired.
-# The same robot runs today from bench/muscle_bench.cpp (paper003Robot),
-# whose table in docs/muscle.md holds the numbers and the sensitivities.
-# Values the paper gives are marked "paper"; every other value says why.
-name: paper003_locomotion
-description: "Paper 003 Fig. 27: 6-link PAM snake, 0.27 kg, valve wave tail to head, 210 kPa, anisotropic Coulomb ground"
+# Everything but the valves is paper003_locomotion.yaml (same robot, ground,
+# integrator; see the reasons there). The six rows are the wave_sign sequence
+# of that file sampled at the middle of each sixth of a period (joint i, phase
+# -(i-1) pi/3: tail to head), so this table drives the robot the same way,
+# switched on a T/6 grid.
+name: paper003_valve_table
+description: "Paper 003 Fig. 10 style activation table, six states per 0.9226 s cycle, tail to head"
 
 robot:
   links: 6                     # paper: 6 links, 5 joints
@@ -31,7 +28,8 @@ robot:
       # so that a muscle of rest length 60.0 mm at 0 deg contracted to 46.7 mm
       # turns the joint to 30 deg (paper Figs 15-16): eq 3 at 0 deg gives
       # a = h2 - l sin(alpha) = 30 mm, at 30 deg b = w + l cos(alpha) = 21.744 mm.
-      # Give either these three (the reader derives h2 and w) or h2 and w.
+      # from: contraction derives h2 and w from these lengths; from: dimensions takes h2 and w.
+      from: contraction
       rest_length: 0.060       # m, default 0.060; paper Fig. 15 (60.0 mm at 0 kPa)
       contracted_length: 0.0467  # m, default 0.0467; paper Fig. 15 (46.7 mm at 200 kPa)
       contracted_angle: 0.5235987755982988  # rad, default pi/6; paper Fig. 16 (30 deg)
@@ -66,26 +64,18 @@ robot:
     # N m s/rad, default 0.04: about half of critical for the two links about the joint; not in the paper
     stop_damping: 0.04
     valves:
-      # wave_sign (paper sec. 4.3, Fig. 10: left valve open while the
-      # serpenoid curvature at the joint is positive), table, or proportional
-      command: wave_sign
-      # s, default 0.9226: one full valve cycle. Not in the paper; derived from
-      # its eq 39 numbers: a +-30 deg swing twice per cycle at the paper's mean
-      # joint rate 2.27 rad/s gives 4 (pi/6) / 2.27 = 0.92 s
-      period: 0.9226
-      # rad, default 2 pi / 6: phase lag between neighbouring joints, the
-      # serpenoid with one S-shape (K_n = 1) over 6 links; not in the paper
-      delta: 1.0471975511965976
-      # tail_to_head (default; paper sec. 6.3, the locomotion test of Fig. 27)
-      # or head_to_tail (paper sec. 4.3); the paper says both
-      direction: tail_to_head
-      # proportional only: joint reference amplitude (rad, default pi/6) and
-      # the tension at the reference length (N, default 0)
-      amplitude: 0.5235987755982988
-      preload_force: 0
-      # table only (see paper003_valve_table.yaml): table.rows, each
-      # [time s, 1L, 1R, 2L, 2R, ...] with 0/1 valve states, times strictly
-      # increasing; table.repeat_period (s, 0 = hold the last row)
+      command: table
+      table:
+        # [time s, 1L, 1R, 2L, 2R, 3L, 3R, 4L, 4R, 5L, 5R]; 1 open (supply), 0 vented.
+        # Rows strictly time-ordered, width 1 + 2 (n-1): both checked (bad input, exit 2).
+        rows:
+          - [0.0, 1, 0, 0, 1, 0, 1, 0, 1, 1, 0]
+          - [0.153767, 1, 0, 1, 0, 0, 1, 0, 1, 0, 1]
+          - [0.307533, 1, 0, 1, 0, 1, 0, 0, 1, 0, 1]
+          - [0.4613, 0, 1, 1, 0, 1, 0, 1, 0, 0, 1]
+          - [0.615067, 0, 1, 0, 1, 1, 0, 1, 0, 1, 0]
+          - [0.768833, 0, 1, 0, 1, 0, 1, 1, 0, 1, 0]
+        repeat_period: 0.9226    # s: the table repeats; 0 holds the last row
 
 environment:
   gravity: 9.81

@@ -75,7 +75,7 @@ def run_case(exe, out, case):
     head, data = rows[0], [[float(x) for x in r] for r in rows[1:]]
     col = {n: i for i, n in enumerate(head)}
     first, last = data[0], data[-1]
-    T = last[col["t_s"]] - first[col["t_s"]]
+    T = last[col["time_s"]] - first[col["time_s"]]
     forward = last[col["com_x_m"]] - first[col["com_x_m"]]
     lateral = last[col["com_y_m"]] - first[col["com_y_m"]]
     v = forward / T

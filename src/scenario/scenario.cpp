@@ -619,11 +619,6 @@ void validate(const Scenario& sc) {
                          "terrain contact (environment.terrain): set environment.ground.model: none or robot.plane: "
                          "horizontal",
                          sc.ground.tag));
-  // the controller's own rule for its gait and actuators (control/controller.hpp)
-  const GaitEntry& ge = gaitRegistry().at(sc.gait.tag);
-  const ControllerEntry& ce = controllerRegistry().at(controllerTag(sc));
-  const ControlUse use{sc.gait.tag, ge.output, actuatorRegistry().at(sc.actuators.tag).rotors};
-  if (const std::string why = ce.check(use); !why.empty()) mismatch("gait.type", "controller.type", why);
   // pneumatic muscles (paper 003) take their commands from their own valves:
   // no gait reference and no controller torque on top of them
   if (sc.actuators.tag == PneumaticMuscleParams::kTag) {
@@ -650,6 +645,11 @@ void validate(const Scenario& sc) {
                              i + 1, h1, a, inner ? "each end" : "the joint"));
     }
   }
+  // the controller's own rule for its gait and actuators (control/controller.hpp)
+  const GaitEntry& ge = gaitRegistry().at(sc.gait.tag);
+  const ControllerEntry& ce = controllerRegistry().at(controllerTag(sc));
+  const ControlUse use{sc.gait.tag, ge.output, actuatorRegistry().at(sc.actuators.tag).rotors};
+  if (const std::string why = ce.check(use); !why.empty()) mismatch("gait.type", "controller.type", why);
   // a per-joint list (pedal wave eta, adaptive Pi_n) has N-1 entries
   // (checked by the reader against robot.links)
   // integrator against the run

@@ -152,7 +152,7 @@ TEST(MuscleScenario, BadInputNamesFileLineAndKey) {
   }
   // a rest length the geometry cannot reach
   {
-    std::string t = edited(loc, "from: contraction", "from: dimensions\n      h2: 0.0317365\n      w: 0.011896");
+    std::string t = edited(loc, "from: contraction\n", "from: dimensions\n      h2: 0.0317365\n      w: 0.011896\n");
     t = edited(t, "rest_length: 0.060", "rest_length: 0.090");
     t = edited(t, "      contracted_length: 0.0467  # m, default 0.0467; paper Fig. 15 (46.7 mm at 200 kPa)\n", "");
     t = edited(t, "      contracted_angle: 0.5235987755982988  # rad, default pi/6; paper Fig. 16 (30 deg)\n", "");
@@ -160,7 +160,7 @@ TEST(MuscleScenario, BadInputNamesFileLineAndKey) {
   }
   // keys of the other geometry form are unknown
   {
-    const std::string t = edited(loc, "from: contraction", "from: contraction\n      h2: 0.03");
+    const std::string t = edited(loc, "from: contraction\n", "from: contraction\n      h2: 0.03\n");
     failure(t, lineOf(t, "h2: 0.03"), "robot.actuators.geometry.h2");
   }
   // a misspelt key

@@ -1,0 +1,618 @@
+// The compiled part of the Python module `snakesim` (docs/python.md): the
+// scenario reader, the run, the sweep, the key list and the engine (System,
+// Model, Data, kinematics, ABA, RNEA, CRBA, the right-hand side and one
+// integrator step). The pure-Python package (python/snakesim/) wraps it.
+//
+// Arrays: Data's state and stage outputs (q, v, act, qacc, act_dot,
+// qfrc_actuator, qfrc_passive, M) are NumPy views of the Data's own memory
+// (no copy; writing into them writes the state). Assigning to them copies
+// into that memory after checking dtype and shape. The trajectory, the
+// model's parameter arrays and rnea's tau are copies (new arrays).
+#include <atomic>
+#include <limits>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "snakesim/actuators/pneumatic_muscle.hpp"
+#include "snakesim/dynamics/aba.hpp"
+#include "snakesim/dynamics/crba.hpp"
+#include "snakesim/dynamics/kinematics.hpp"
+#include "snakesim/dynamics/rnea.hpp"
+#include "snakesim/integrators/integrator.hpp"
+#include "snakesim/io/writers.hpp"
+#include "snakesim/metrics/metrics.hpp"
+#include "snakesim/scenario/scenario.hpp"
+#include "snakesim/sim/run_scenario.hpp"
+#include "snakesim/studies/study_table.hpp"
+#include "snakesim/studies/sweep.hpp"
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+using namespace snakesim;
+
+namespace {
+
+// ---- arrays ------------------------------------------------------------------
+
+// "(19,)" / "(19, 19)"
+std::string shapeText(py::ssize_t rows, py::ssize_t cols = -1) {
+  return cols < 0 ? "(" + std::to_string(rows) + ",)" : "(" + std::to_string(rows) + ", " + std::to_string(cols) + ")";
+}
+
+std::string shapeOf(const py::array& a) {
+  std::string s = "(";
+  for (py::ssize_t i = 0; i < a.ndim(); ++i) s += (i ? ", " : "") + std::to_string(a.shape(i));
+  return s + (a.ndim() == 1 ? ",)" : ")");
+}
+
+// The argument as a float64 array of shape (n,): TypeError when it is not
+// float64 (no silent casts from int or float32), ValueError when the shape
+// differs. Lists of floats are accepted (they convert to float64).
+py::array_t<double> checkedVector(const py::handle& obj, const char* name, py::ssize_t n) {
+  py::array a = py::array::ensure(obj);
+  if (!a) throw py::type_error(std::string(name) + ": expected a float64 array of shape " + shapeText(n));
+  if (!a.dtype().is(py::dtype::of<double>()))
+    throw py::type_error(std::string(name) + ": expected dtype float64 and shape " + shapeText(n) + ", got dtype " +
+                         std::string(py::str(a.dtype())));
+  if (a.ndim() != 1 || a.shape(0) != n)
+    throw py::value_error(std::string(name) + ": expected shape " + shapeText(n) + ", got " + shapeOf(a));
+  return py::array_t<double>::ensure(a);
+}
+
+// Copies a checked vector into an Eigen vector of the same size (no allocation).
+void assignVector(Eigen::VectorXd& dst, const py::handle& obj, const char* name) {
+  const py::array_t<double> a = checkedVector(obj, name, dst.size());
+  auto r = a.unchecked<1>();
+  for (py::ssize_t i = 0; i < r.shape(0); ++i) dst[i] = r(i);
+}
+
+// A writable view of an Eigen vector owned by `owner` (kept alive by the view).
+py::array vectorView(Eigen::VectorXd& v, const py::handle& owner) {
+  return py::array_t<double>({v.size()}, {static_cast<py::ssize_t>(sizeof(double))}, v.data(), owner);
+}
+
+py::array matrixView(Eigen::MatrixXd& m, const py::handle& owner) {
+  // column-major storage: Fortran-order strides
+  const auto s = static_cast<py::ssize_t>(sizeof(double));
+  return py::array_t<double>({m.rows(), m.cols()}, {s, s * m.rows()}, m.data(), owner);
+}
+
+template <class T>
+py::array_t<double> copyOf(const std::vector<T>& values) {
+  py::array_t<double> out(static_cast<py::ssize_t>(values.size()));
+  auto w = out.mutable_unchecked<1>();
+  for (size_t i = 0; i < values.size(); ++i) w(static_cast<py::ssize_t>(i)) = static_cast<double>(values[i]);
+  return out;
+}
+
+// ---- scenario ------------------------------------------------------------------
+
+// snakesim.InputError (set when the module is made)
+PyObject* g_input_error = nullptr;
+
+// {key: value} -> overrides (values as YAML text, as --set takes them)
+std::vector<Override> overridesOf(const py::dict& set, const char* source) {
+  std::vector<Override> ovs;
+  py::object to_yaml = py::module_::import("snakesim._yaml").attr("value_text");
+  for (const auto& [k, v] : set) {
+    Override ov;
+    ov.key = py::str(k);
+    ov.value = py::str(to_yaml(v));
+    ov.source = source;
+    ovs.push_back(std::move(ov));
+  }
+  return ovs;
+}
+
+// ---- run -----------------------------------------------------------------------
+
+// Thrown from the progress callback when Python has a pending signal (Ctrl-C).
+struct Interrupted {};
+
+struct PyResult {
+  RunResult r;
+  std::string scenario_name;
+};
+
+py::dict trajectoryDict(const Table& t) {
+  py::dict d;
+  const size_t rows = t.rows(), cols = t.columns.size();
+  for (size_t c = 0; c < cols; ++c) {
+    py::array_t<double> a(static_cast<py::ssize_t>(rows));
+    auto w = a.mutable_unchecked<1>();
+    for (size_t r = 0; r < rows; ++r) w(static_cast<py::ssize_t>(r)) = t.values[r * cols + c];
+    d[py::str(t.columns[c])] = a;
+  }
+  return d;
+}
+
+py::dict metricsDict(const Metrics& m) {
+  // summary.json's metrics: the one list (metricValues), with the CoM and
+  // direction vectors after forward_distance_m; gait_cycles an int
+  py::dict d;
+  for (const auto& [name, value] : metricValues(m)) {
+    if (name == "gait_cycles")
+      d[py::str(name)] = m.gait_cycles;
+    else
+      d[py::str(name)] = value;
+    if (name == "forward_distance_m") {
+      d["com_start_m"] = py::make_tuple(m.com_start_m.x(), m.com_start_m.y());
+      d["com_end_m"] = py::make_tuple(m.com_end_m.x(), m.com_end_m.y());
+      d["forward_direction"] = py::make_tuple(m.forward_direction.x(), m.forward_direction.y());
+    }
+  }
+  return d;
+}
+
+PyResult runPy(const Scenario& sc, const py::object& progress) {
+  const bool print = py::isinstance<py::bool_>(progress) && progress.cast<bool>();
+  const bool call = !progress.is_none() && !py::isinstance<py::bool_>(progress);
+  if (call && !PyCallable_Check(progress.ptr()))
+    throw py::type_error("progress: expected True, False or a callable taking the fraction done");
+  std::unique_ptr<System> system = buildSystem(sc);
+  Data data = initialData(sc, *system);
+  PyResult out;
+  out.scenario_name = sc.name;
+  bool interrupted = false;
+  {
+    py::gil_scoped_release release;
+    // called 100 times a run: takes the GIL to see Ctrl-C and to call Python
+    auto cb = [&](double f) {
+      if (print) {
+        std::fprintf(stderr, "\rrun: %3.0f%%", 100.0 * f);
+        std::fflush(stderr);
+      }
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) throw Interrupted{};
+      if (call) {
+        try {
+          progress(f);
+        } catch (py::error_already_set& e) {
+          e.restore();  // the callback's exception is raised once the run has stopped
+          throw Interrupted{};
+        }
+      }
+    };
+    try {
+      out.r = runScenario(sc, *system, data, cb);
+    } catch (const Interrupted&) {
+      interrupted = true;
+    }
+    if (print) std::fprintf(stderr, "\r          \r");
+  }
+  if (interrupted) throw py::error_already_set();
+  return out;
+}
+
+// ---- engine ------------------------------------------------------------------
+
+// A System built from a scenario, with the integrator of its scenario for step().
+struct PySystem {
+  Scenario scenario;
+  std::unique_ptr<System> system;
+  std::unique_ptr<Integrator> integrator;
+  std::mutex integrator_mutex;  // step() with the GIL released
+};
+
+void checkData(const Model& model, const Data& data) {
+  if (data.q.size() != model.nv || static_cast<int>(data.X_world.size()) != model.nbody)
+    throw py::value_error("data: sized for another model (nv " + std::to_string(data.q.size()) + ", model nv " +
+                          std::to_string(model.nv) + ")");
+}
+
+// ---- sweep ----------------------------------------------------------------------
+
+std::vector<GridAxis> gridOf(const py::dict& grid) {
+  std::vector<GridAxis> axes;
+  py::object to_yaml = py::module_::import("snakesim._yaml").attr("value_text");
+  for (const auto& [k, v] : grid) {
+    const std::string key = py::str(k);
+    if (py::isinstance<py::str>(v)) {
+      // "start:stop:step" or "[a, b]" as --grid takes it
+      axes.push_back(parseGrid(key + "=" + v.cast<std::string>()));
+      continue;
+    }
+    GridAxis a = parseGrid(key + "=[0]");  // checks the key as --grid does
+    a.values.clear();
+    for (const auto& e : py::reinterpret_borrow<py::iterable>(v)) a.values.push_back(py::str(to_yaml(e)));
+    if (a.values.empty()) throw InputError("--grid", 0, key, "has no values");
+    axes.push_back(std::move(a));
+  }
+  return axes;
+}
+
+py::dict sweepTable(const std::vector<GridAxis>& axes, const std::vector<std::vector<Override>>& case_values,
+                    const std::vector<CaseResult>& cases) {
+  const auto n = static_cast<py::ssize_t>(cases.size());
+  py::dict d;
+  py::array_t<long> idx(n);
+  for (py::ssize_t i = 0; i < n; ++i) idx.mutable_at(i) = i;
+  d["case"] = idx;
+  py::object parse = py::module_::import("snakesim._yaml").attr("parse_value");
+  py::object np = py::module_::import("numpy");
+  for (size_t k = 0; k < axes.size(); ++k) {
+    py::list values;
+    for (const auto& cv : case_values) values.append(parse(cv[k].value));
+    d[py::str(axes[k].key)] = np.attr("asarray")(values);
+  }
+  py::array_t<bool> completed(n);
+  for (py::ssize_t i = 0; i < n; ++i) completed.mutable_at(i) = cases[i].completed;
+  d["completed"] = completed;
+  const auto& names = metricNames();
+  for (size_t m = 0; m < names.size(); ++m) {
+    py::array_t<double> a(n);
+    for (py::ssize_t i = 0; i < n; ++i)
+      a.mutable_at(i) = m < cases[i].metric_values.size() ? cases[i].metric_values[m]
+                                                           : std::numeric_limits<double>::quiet_NaN();
+    d[py::str(names[m])] = a;
+  }
+  py::list failures;
+  for (const auto& c : cases) failures.append(c.failure);
+  d["failure"] = np.attr("asarray")(failures, "dtype"_a = "object");
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_snakesim, m) {
+  m.doc() = "snakesim: simulator for planar snake robots (compiled part; use the snakesim package)";
+  m.attr("__version__") = snakesimVersion();
+
+  // snakesim.InputError(ValueError): file, line, key, problem
+  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+  g_input_error = input_error.ptr();
+  input_error.doc() =
+      "Bad input: str(e) is 'FILE:LINE: KEY: what is wrong' as the CLI prints it. Attributes: file (str; '--set' or "
+      "'--grid' for a value given in Python), line (int, 1-based; 0 when there is no line), key (dotted key path, '' "
+      "if none), problem (the part after 'KEY: ').";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      py::object cls = py::reinterpret_borrow<py::object>(g_input_error);
+      py::object inst = cls(e.what());
+      inst.attr("file") = e.file();
+      inst.attr("line") = e.line();
+      inst.attr("key") = e.key();
+      inst.attr("problem") = e.problem();
+      PyErr_SetObject(g_input_error, inst.ptr());
+    }
+  });
+
+  // ---- Scenario -----------------------------------------------------------------
+  py::class_<Scenario>(m, "Scenario",
+                       "A validated scenario (robot, environment, gait, controller, integrator, run length). Make one "
+                       "with snakesim.load(path, set={...}) or snakesim.scenario_from_dict({...}).")
+      .def_readonly("name", &Scenario::name, "name (str)")
+      .def_readonly("file", &Scenario::file, "the file it was read from ('<dict>' for scenario_from_dict)")
+      .def_readonly("description", &Scenario::description, "description (str)")
+      .def_property_readonly("links", [](const Scenario& s) { return s.robot.links; }, "number of links (int)")
+      .def_property_readonly("duration", [](const Scenario& s) { return s.run.duration; }, "run.duration (s)")
+      .def_property_readonly("dt", [](const Scenario& s) { return s.integrator.dt; },
+                             "integrator.dt (s): the fixed step, or the first step of an adaptive method")
+      .def_property_readonly("integrator", [](const Scenario& s) { return integratorName(s.integrator.type); },
+                             "integrator.method (str)")
+      .def_property_readonly("output_rate", [](const Scenario& s) { return s.run.output_rate; },
+                             "output.rate (Hz): trajectory rows per simulated second; 0 = every step")
+      .def_property_readonly("gait", [](const Scenario& s) { return s.gait.tag; }, "gait.type (str)")
+      .def_property_readonly("controller", [](const Scenario& s) { return controllerTag(s); },
+                             "controller.type that runs (its own, or the gait's default)")
+      .def_property_readonly("control_oriented", [](const Scenario& s) { return s.water.control_oriented; },
+                             "True for paper 001's control-oriented model (model: control_oriented)")
+      .def("to_yaml", &resolvedYaml,
+           "The resolved scenario as YAML text: every key with its value after defaults and overrides (numbers as "
+           "shortest round-trip text). Loading it again gives the same scenario.")
+      .def("describe", &describeScenario, "One line for people, as `snakesim run` prints it.")
+      .def("__repr__", [](const Scenario& s) { return "<snakesim.Scenario " + describeScenario(s) + ">"; });
+
+  m.def(
+      "_load",
+      [](const std::string& path, const py::dict& set) {
+        auto ovs = overridesOf(set, "--set");
+        return loadScenario(path, ovs);
+      },
+      py::arg("path"), py::arg("set"));
+  m.def(
+      "_parse",
+      [](const std::string& text, const std::string& file, const py::dict& set) {
+        auto ovs = overridesOf(set, "--set");
+        return parseScenario(text, file, ovs);
+      },
+      py::arg("text"), py::arg("file"), py::arg("set"));
+
+  // ---- Result and run -------------------------------------------------------------
+  py::class_<PyResult>(m, "Result",
+                       "What snakesim.run gives: trajectory (dict column -> 1-D float64 array of shape (rows,), the "
+                       "columns of trajectory.csv with their units in docs/output_formats.md), metrics (dict as "
+                       "summary.json's), completed, failure, failure_time, steps, evaluations, wall_time_s.")
+      .def_property_readonly(
+          "trajectory",
+          [](py::object self) {
+            // built once and kept on the object (the arrays are copies of the table)
+            py::dict cache = self.attr("__dict__");
+            if (!cache.contains("_trajectory")) cache["_trajectory"] = trajectoryDict(self.cast<PyResult&>().r.trajectory);
+            return cache["_trajectory"];
+          },
+          "dict column name -> 1-D float64 NumPy array (rows,) (a copy, made on first access): time (s), base pose, "
+          "CoM, joint angles phi_i (rad), rates, torques tau_i (N m), references, power (W), energies (J); see "
+          "docs/output_formats.md")
+      .def_property_readonly("columns", [](const PyResult& r) { return r.r.trajectory.columns; },
+                             "trajectory column names in file order")
+      .def_property_readonly("metrics", [](const PyResult& r) { return metricsDict(r.r.metrics); },
+                             "dict of summary.json's metrics, SI units in the names (forward_velocity_m_per_s, "
+                             "energy_per_distance_J_per_m, ...); NaN where summary.json has null")
+      .def_property_readonly("completed", [](const PyResult& r) { return r.r.completed; },
+                             "True when the run reached run.duration")
+      .def_property_readonly("failure", [](const PyResult& r) { return r.r.failure; },
+                             "why the run stopped early ('' when completed)")
+      .def_property_readonly("failure_time", [](const PyResult& r) { return r.r.failure_time; },
+                             "simulated time at which it stopped (s; 0 when completed)")
+      .def_property_readonly("steps", [](const PyResult& r) { return r.r.steps; }, "integrator steps taken")
+      .def_property_readonly("evaluations", [](const PyResult& r) { return r.r.evaluations; },
+                             "right-hand side evaluations")
+      .def_property_readonly("wall_time_s", [](const PyResult& r) { return r.r.wall_time_s; },
+                             "wall time of the simulation loop (s)")
+      .def("__repr__", [](const PyResult& r) {
+        return "<snakesim.Result " + r.scenario_name + (r.r.completed ? " completed" : " STOPPED: " + r.r.failure) +
+               ", " + std::to_string(r.r.trajectory.rows()) + " rows>";
+      });
+  m.def("_run", &runPy, py::arg("scenario"), py::arg("progress"));
+
+  // ---- sweep and keys ----------------------------------------------------------
+  m.def(
+      "_sweep",
+      [](const py::object& scenario, const py::dict& grid, const py::dict& set, int jobs) {
+        if (jobs < 0) throw py::value_error("jobs: expected an int >= 0 (0 = all cores), got " + std::to_string(jobs));
+        std::vector<GridAxis> axes = gridOf(grid);
+        std::vector<Override> ovs = overridesOf(set, "--set");
+        std::vector<std::vector<Override>> case_values;
+        std::vector<CaseResult> cases;
+        if (py::isinstance<py::str>(scenario) || py::hasattr(scenario, "__fspath__")) {
+          // a file: runSweep (its checks), writing nothing
+          SweepOptions opt;
+          opt.grid = axes;
+          opt.overrides = ovs;
+          opt.jobs = jobs;
+          const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario));
+          SweepResult res;
+          {
+            py::gil_scoped_release release;
+            res = runSweep(path, opt);
+          }
+          case_values = std::move(res.case_values);
+          cases = std::move(res.cases);
+        } else {
+          // a Scenario: its resolved YAML with each case's values
+          const Scenario& sc = scenario.cast<const Scenario&>();
+          if (axes.empty()) throw InputError("--grid", 0, "", "a sweep needs at least one grid key");
+          case_values = expandGrid(axes);
+          const std::string text = resolvedYaml(sc);
+          const std::string file = sc.file.empty() ? sc.name : sc.file;
+          std::vector<Scenario> scs;
+          for (const auto& cv : case_values) {
+            std::vector<Override> all = ovs;
+            all.insert(all.end(), cv.begin(), cv.end());
+            scs.push_back(parseScenario(text, file, all));
+          }
+          py::gil_scoped_release release;
+          cases = runCases(scs, jobs, false);
+        }
+        return sweepTable(axes, case_values, cases);
+      },
+      py::arg("scenario"), py::arg("grid"), py::arg("set"), py::arg("jobs"));
+
+  m.def("_keys", [] {
+    py::list out;
+    for (const KeyRow& r : scenarioKeys()) {
+      py::dict d;
+      d["key"] = r.key;
+      d["when"] = r.when;
+      d["type"] = r.type;
+      d["unit"] = r.unit;
+      d["default"] = r.default_value;
+      d["meaning"] = r.meaning;
+      d["source"] = r.source;
+      out.append(d);
+    }
+    return out;
+  });
+
+  // ---- Model and Data ------------------------------------------------------------
+  py::class_<Model>(m, "Model",
+                    "Parameters of the planar tree (bodies, joints, inertias; never written by the dynamics). Get it "
+                    "from System(scenario).model. The arrays are copies.")
+      .def_readonly("nbody", &Model::nbody, "number of bodies (3 virtual base bodies, links, rotors)")
+      .def_readonly("nv", &Model::nv, "number of dofs = positions = velocities (x, y, heading, then joints, rotors)")
+      .def_readonly("nlink", &Model::nlink, "number of links")
+      .def_readonly("na", &Model::na, "number of first-order states (force laws, controller) in Data.act")
+      .def_property_readonly("njoint", &Model::njoint, "number of joints (nlink - 1)")
+      .def_property_readonly("total_mass", &Model::totalMass, "total mass (kg)")
+      .def_property_readonly("total_length", &Model::totalLength, "total length of the links (m)")
+      .def_readonly("g", &Model::g, "magnitude of gravity (m/s^2)")
+      .def_property_readonly("plane", [](const Model& mo) { return mo.plane == Plane::kVertical ? "vertical" : "horizontal"; },
+                             "'horizontal' or 'vertical'")
+      .def_property_readonly("mass", [](const Model& mo) { return copyOf(mo.mass); }, "(nbody,) body masses (kg), a copy")
+      .def_property_readonly("inertia_com", [](const Model& mo) { return copyOf(mo.inertia_com); },
+                             "(nbody,) rotational inertia about each body's CoM (kg m^2), a copy")
+      .def_property_readonly("link_length", [](const Model& mo) { return copyOf(mo.link_length); },
+                             "(nlink,) link lengths (m), a copy")
+      .def_property_readonly("link_body", [](const Model& mo) { return mo.link_body; }, "body index of each link (list)")
+      .def_property_readonly("joint_dof", [](const Model& mo) { return mo.joint_dof; },
+                             "dof index of the joint between link i and i+1 (list, njoint)")
+      .def_property_readonly("body_name", [](const Model& mo) { return mo.body_name; }, "body names (list)")
+      .def("__repr__", [](const Model& mo) {
+        return "<snakesim.Model " + std::to_string(mo.nlink) + " links, nbody " + std::to_string(mo.nbody) + ", nv " +
+               std::to_string(mo.nv) + ", na " + std::to_string(mo.na) + ">";
+      });
+
+  py::class_<Data>(m, "Data",
+                   "State, inputs, stage outputs and workspace for one Model. Array attributes are NumPy views of the "
+                   "Data's memory (no copy): writing data.q[3] = 0.1 changes the state; assigning data.q = array "
+                   "copies into it after checking dtype float64 and shape.")
+      .def(py::init([](const Model& mo) { return Data(mo); }), py::arg("model"),
+           "A Data sized for the model (all zeros, time 0). System.initial_data() puts it in the scenario's initial state.")
+      .def_readwrite("time", &Data::time, "simulated time (s)")
+#define SNAKESIM_VEC(field, doc)                                                                        \
+  .def_property(                                                                                        \
+      #field, [](py::object self) { return vectorView(self.cast<Data&>().field, self); },               \
+      [](Data& d, const py::handle& a) { assignVector(d.field, a, #field); }, doc)
+      SNAKESIM_VEC(q, "(nv,) float64 view: x, y (m), heading of link 0 (rad), then joint angles (rad)")
+      SNAKESIM_VEC(v, "(nv,) float64 view: rates of q (m/s, rad/s)")
+      SNAKESIM_VEC(act, "(na,) float64 view: first-order states of force laws and controllers")
+      SNAKESIM_VEC(qacc, "(nv,) float64 view: accelerations (m/s^2, rad/s^2), written by aba() and forward()")
+      SNAKESIM_VEC(act_dot, "(na,) float64 view: rates of act, written by System.forward()")
+      SNAKESIM_VEC(qfrc_actuator, "(nv,) float64 view: generalised actuator forces (N m at joints)")
+      SNAKESIM_VEC(qfrc_passive, "(nv,) float64 view: springs and dampers between dofs (N m)")
+#undef SNAKESIM_VEC
+      .def_property_readonly(
+          "M", [](py::object self) { return matrixView(self.cast<Data&>().M, self); },
+          "(nv, nv) float64 view (Fortran order) of the mass matrix (kg, kg m, kg m^2), written by crba()")
+      .def_property_readonly("nv", [](const Data& d) { return d.q.size(); }, "number of dofs")
+      .def("__repr__", [](const Data& d) {
+        return "<snakesim.Data nv " + std::to_string(d.q.size()) + ", na " + std::to_string(d.act.size()) +
+               ", time " + std::to_string(d.time) + " s>";
+      });
+
+  // ---- System ------------------------------------------------------------------
+  py::class_<PySystem>(m, "System",
+                       "The multibody system of a scenario (buildSystem): compiled model, force elements, gait and "
+                       "controller. forward(data) is the right-hand side; snakesim.step advances a Data.")
+      .def(py::init([](const Scenario& sc) {
+             auto s = std::make_unique<PySystem>();
+             s->scenario = sc;
+             s->system = buildSystem(sc);
+             s->integrator = makeIntegrator(sc.integrator, *s->system);
+             return s;
+           }),
+           py::arg("scenario"),
+           "Builds the system of a scenario. For model: control_oriented it is the chain only (snakesim.run runs "
+           "paper 001's control-oriented model itself).")
+      .def_property_readonly(
+          "model", [](const PySystem& s) -> const Model& { return s.system->model(); },
+          py::return_value_policy::reference_internal, "the compiled Model (a reference, kept alive by the System)")
+      .def_property_readonly("scenario", [](const PySystem& s) { return s.scenario; }, "the scenario (a copy)")
+      .def_property_readonly("trajectory_columns", [](const PySystem& s) { return s.system->trajectoryColumns(); },
+                             "the columns run() records")
+      .def("make_data", [](const PySystem& s) { return s.system->makeData(); },
+           "A Data sized for this system (zeros, time 0).")
+      .def("initial_data", [](const PySystem& s) { return initialData(s.scenario, *s.system); },
+           "A Data in the scenario's initial state (initial.pose, initial.joints, initial.base_velocity) at t = 0.")
+      .def(
+          "forward",
+          [](const PySystem& s, Data& d) {
+            checkData(s.system->model(), d);
+            s.system->forward(d);
+          },
+          py::arg("data"),
+          "The right-hand side at data.time, q, v, act: kinematics, force elements, gait reference, controller, "
+          "accelerations. Writes data.qacc (m/s^2, rad/s^2), data.act_dot and the stage outputs; allocates nothing.")
+      .def("__repr__", [](const PySystem& s) { return "<snakesim.System " + describeScenario(s.scenario) + ">"; });
+
+  m.def(
+      "step",
+      [](PySystem& s, Data& d, double dt, int steps) {
+        checkData(s.system->model(), d);
+        if (!(dt > 0.0)) throw py::value_error("dt: expected a step > 0 (s), got " + std::to_string(dt));
+        if (steps < 1) throw py::value_error("steps: expected an int >= 1, got " + std::to_string(steps));
+        double taken = 0.0;
+        auto advance = [&] {
+          std::lock_guard<std::mutex> lock(s.integrator_mutex);
+          for (int i = 0; i < steps; ++i) taken += s.integrator->step(*s.system, d, dt);
+        };
+        if (steps > 1) {
+          py::gil_scoped_release release;
+          advance();
+        } else {
+          advance();
+        }
+        return taken;
+      },
+      py::arg("system"), py::arg("data"), py::arg("dt"), py::arg("steps") = 1,
+      "step(system, data, dt, steps=1) -> float\n\n"
+      "Advances data by `steps` steps of at most dt (s) each with the scenario's integrator (integrator.method; the "
+      "integrator of makeIntegrator, one per System). Returns the simulated time advanced (s). A fixed-step method "
+      "takes dt exactly. The GIL is released when steps > 1. Allocates nothing.");
+
+  m.def(
+      "forward_kinematics",
+      [](const Model& mo, Data& d) {
+        checkData(mo, d);
+        forwardKinematics(mo, d);
+      },
+      py::arg("model"), py::arg("data"),
+      "forward_kinematics(model, data)\n\nPosition and velocity stage from data.q, data.v: body poses and twists. "
+      "O(nbody). Needed before aba, rnea, crba.");
+  m.def(
+      "aba",
+      [](const Model& mo, py::object data) {
+        Data& d = data.cast<Data&>();
+        checkData(mo, d);
+        aba(mo, d);
+        return vectorView(d.qacc, data);
+      },
+      py::arg("model"), py::arg("data"),
+      "aba(model, data) -> data.qacc\n\nForward dynamics by the articulated-body algorithm, O(nbody) (paper 003 eqs "
+      "26-33): accelerations (m/s^2, rad/s^2) from tau = data.qfrc_actuator + data.qfrc_passive (N m) at data.q, "
+      "data.v. Needs forward_kinematics. Returns data.qacc (a view, no copy).");
+  m.def(
+      "rnea",
+      [](const Model& mo, Data& d, const py::handle& qacc) {
+        checkData(mo, d);
+        const py::array_t<double> a = checkedVector(qacc, "qacc", mo.nv);
+        Eigen::VectorXd qa = Eigen::Map<const Eigen::VectorXd>(a.data(), mo.nv);
+        Eigen::VectorXd tau(mo.nv);
+        rnea(mo, d, qa, tau);
+        py::array_t<double> out(mo.nv);
+        std::copy(tau.data(), tau.data() + mo.nv, out.mutable_data());
+        return out;
+      },
+      py::arg("model"), py::arg("data"), py::arg("qacc"),
+      "rnea(model, data, qacc) -> tau\n\nInverse dynamics (recursive Newton-Euler): tau = M(q) qacc + b(q, v) with "
+      "gravity (N, N m). qacc: float64 array (nv,) (m/s^2, rad/s^2). Needs forward_kinematics. Returns a new array "
+      "(nv,) (copies qacc in and tau out).");
+  m.def(
+      "crba",
+      [](const Model& mo, py::object data) {
+        Data& d = data.cast<Data&>();
+        checkData(mo, d);
+        crba(mo, d);
+        return matrixView(d.M, data);
+      },
+      py::arg("model"), py::arg("data"),
+      "crba(model, data) -> data.M\n\nJoint-space mass matrix (nv, nv) by the composite-rigid-body algorithm, rigid "
+      "plus added inertia (kg, kg m, kg m^2). Needs forward_kinematics. Returns data.M (a view, no copy).");
+  m.def(
+      "kinetic_energy",
+      [](const Model& mo, const Data& d) {
+        checkData(mo, d);
+        return kineticEnergy(mo, d);
+      },
+      py::arg("model"), py::arg("data"), "Kinetic energy of the bodies plus added inertia (J). Needs forward_kinematics.");
+  m.def(
+      "center_of_mass",
+      [](const Model& mo, const Data& d) {
+        checkData(mo, d);
+        const Vec2 c = centerOfMass(mo, d);
+        return py::make_tuple(c.x(), c.y());
+      },
+      py::arg("model"), py::arg("data"), "Centre of mass (x, y) of the robot in world axes (m). Needs forward_kinematics.");
+
+  // ---- force laws ------------------------------------------------------------------
+  m.def(
+      "muscle_force",
+      py::vectorize([](double length, double pressure) { return muscleForce(MuscleForceModel{}, length, pressure); }),
+      py::arg("length"), py::arg("pressure"),
+      "muscle_force(length, pressure) -> tension (N)\n\nPaper 003 eq 37 with its fitted coefficients (eqs 35-36): "
+      "the tension (N, >= 0) of a pneumatic muscle at length (m) and gauge pressure (Pa). NumPy arrays broadcast "
+      "(float64 result); pressures above 210 kPa are clamped, below 1 kPa the muscle is deflated (0 N).");
+}

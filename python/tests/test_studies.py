@@ -1,0 +1,42 @@
+"""snakesim.sweep and snakesim.keys."""
+import numpy as np
+import pytest
+
+import snakesim
+
+
+def test_sweep_table_matches_single_runs(demo_path):
+    short = {"run.duration": 0.3}
+    table = snakesim.sweep(demo_path, grid={"gait.alpha": [0.3, 0.5], "gait.K_n": "1:2:1"}, set=short, jobs=2)
+    n = 4
+    assert list(table["case"]) == [0, 1, 2, 3]
+    assert table["gait.alpha"].tolist() == [0.3, 0.3, 0.5, 0.5]      # the last key varies fastest
+    assert table["gait.K_n"].tolist() == [1, 2, 1, 2]
+    assert table["completed"].dtype == np.bool_ and table["completed"].all()
+    v = table["forward_velocity_m_per_s"]
+    assert v.dtype == np.float64 and v.shape == (n,)
+    assert table["failure"].shape == (n,)
+    # each case equals its own run bit for bit (cases are independent of jobs)
+    for i in (0, 3):
+        sc = snakesim.load(demo_path, set={**short, "gait.alpha": table["gait.alpha"][i],
+                                           "gait.K_n": int(table["gait.K_n"][i])})
+        assert snakesim.run(sc).metrics["forward_velocity_m_per_s"] == v[i]
+    # a Scenario object sweeps the same way
+    again = snakesim.sweep(snakesim.load(demo_path, set=short), grid={"gait.alpha": [0.3, 0.5], "gait.K_n": [1, 2]})
+    assert np.array_equal(again["forward_velocity_m_per_s"], v)
+
+
+def test_sweep_bad_grid(demo_path):
+    with pytest.raises(snakesim.InputError) as info:
+        snakesim.sweep(demo_path, grid={"gait.alpha": "0.3:0.1"})
+    assert info.value.file == "--grid" and info.value.key == "gait.alpha"
+    with pytest.raises(TypeError, match="grid"):
+        snakesim.sweep(demo_path, grid={})
+
+
+def test_keys():
+    rows = snakesim.keys()
+    assert isinstance(rows, list) and len(rows) > 50
+    by_key = {r["key"]: r for r in rows}
+    assert set(rows[0]) == {"key", "when", "type", "unit", "default", "meaning", "source"}
+    assert "gait.alpha" in by_key and by_key["integrator.dt"]["unit"] == "s"

@@ -269,9 +269,10 @@ PYBIND11_MODULE(_snakesim, m) {
   m.attr("__version__") = snakesimVersion();
 
   // snakesim.InputError(ValueError): file, line, key, problem
-  static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
-  g_input_error = input_error.ptr();
-  input_error.doc() =
+  // (never freed: it lives as long as the interpreter)
+  auto* input_error = new py::exception<InputError>(m, "InputError", PyExc_ValueError);
+  g_input_error = input_error->ptr();
+  input_error->doc() =
       "Bad input: str(e) is 'FILE:LINE: KEY: what is wrong' as the CLI prints it. Attributes: file (str; '--set' or "
       "'--grid' for a value given in Python), line (int, 1-based; 0 when there is no line), key (dotted key path, '' "
       "if none), problem (the part after 'KEY: ').";
@@ -331,7 +332,7 @@ PYBIND11_MODULE(_snakesim, m) {
       py::arg("text"), py::arg("file"), py::arg("set"));
 
   // ---- Result and run -------------------------------------------------------------
-  py::class_<PyResult>(m, "Result",
+  py::class_<PyResult>(m, "Result", py::dynamic_attr(),
                        "What snakesim.run gives: trajectory (dict column -> 1-D float64 array of shape (rows,), the "
                        "columns of trajectory.csv with their units in docs/output_formats.md), metrics (dict as "
                        "summary.json's), completed, failure, failure_time, steps, evaluations, wall_time_s.")

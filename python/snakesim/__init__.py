@@ -72,11 +72,15 @@ def scenario_from_dict(tree, set=None, file="<dict>"):
     e.g. {"robot": {"links": 6}, "run": {"duration": 1}}. The dict is written
     as YAML text and read by the one scenario reader, so it is validated as
     a file is (unknown keys, types, ranges); errors name `file` and the line
-    of that text. Keys left out take their defaults.
+    of that text (one key per line, in the dict's order). Keys left out take
+    their defaults; the name defaults to "from_dict".
     """
     if not isinstance(tree, dict):
         raise TypeError(f"tree: expected a dict of scenario keys, got {type(tree).__name__}")
-    return _snakesim._parse(_yaml.to_yaml_text(tree), file, _set_dict(set))
+    text = _yaml.to_yaml_text(tree)
+    if "name" not in tree:
+        text += "name: from_dict\n"  # after the given keys, so that their lines stay those of the dict
+    return _snakesim._parse(text, file, _set_dict(set))
 
 
 def run(scenario, progress=False):

@@ -6,6 +6,9 @@ import snakesim
 
 # ABA, RNEA and CRBA agree to round-off on a 16-link chain (the C++ tests hold them to 1e-9)
 DYNAMICS_TOL = 1e-9
+# run() shortens a step to land on output times, so stepping by hand at dt
+# differs from it by round-off in the step lengths only
+STEP_ROUNDOFF_TOL = 1e-12
 
 
 @pytest.fixture(scope="module")
@@ -91,8 +94,9 @@ def test_forward_and_step_match_run(demo_path):
     taken = snakesim.step(system, data, sc.dt, steps=250)
     assert taken == pytest.approx(250 * sc.dt)
     assert data.time == pytest.approx(0.05)
-    assert data.q[0] == res.trajectory["base_x_m"][-1]
-    assert data.q[2] == res.trajectory["base_heading_rad"][-1]
+    assert data.q[0] == pytest.approx(res.trajectory["base_x_m"][-1], rel=0, abs=STEP_ROUNDOFF_TOL)
+    assert data.q[2] == pytest.approx(res.trajectory["base_heading_rad"][-1], rel=0, abs=STEP_ROUNDOFF_TOL)
+    assert data.q[3] == pytest.approx(res.trajectory["phi_1_rad"][-1], rel=0, abs=STEP_ROUNDOFF_TOL)
 
 
 def test_step_rejects_bad_dt(system):

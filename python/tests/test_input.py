@@ -10,7 +10,7 @@ robot:
   links: 6
 gait:
   type: serpenoid
-  alpha: -3
+  alpha: fast
 run:
   duration: 1
 """
@@ -77,7 +77,9 @@ def test_to_yaml_round_trips(demo_path, tmp_path):
     assert again.to_yaml() == text
     res_a = snakesim.run(snakesim.load(demo_path, set={"gait.alpha": 0.55, "run.duration": 0.2}))
     res_b = snakesim.run(snakesim.load(path, set={"run.duration": 0.2}))
-    assert res_a.metrics == res_b.metrics
+    for name, value in res_a.metrics.items():
+        other = res_b.metrics[name]
+        assert value == other or (value != value and other != other), name  # NaN where there is no whole cycle
 
 
 def test_run_rejects_non_scenario():

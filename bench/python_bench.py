@@ -62,8 +62,11 @@ def main():
     t_aba = min(timeit.repeat(lambda: aba(model, data), number=n, repeat=a.repeat)) / n
     t_both = min(timeit.repeat(lambda: (fk(model, data), aba(model, data)), number=n, repeat=a.repeat)) / n
     t_empty = min(timeit.repeat(lambda: None, number=n, repeat=a.repeat)) / n
+    t_cpp = min(snakesim._snakesim._time_aba(model, data, n) for _ in range(a.repeat))
     print(f"aba from Python, {model.nlink} links (nv {model.nv}), best of {a.repeat} x {n} calls:")
     print(f"  aba(model, data)                      {1e6 * t_aba:.3f} us per call")
+    print(f"  the same aba in a C++ loop            {1e6 * t_cpp:.3f} us per call "
+          f"(the Python call adds {1e6 * (t_aba - t_cpp):.3f} us)")
     print(f"  forward_kinematics + aba              {1e6 * t_both:.3f} us per call")
     print(f"  (an empty Python lambda call          {1e6 * t_empty:.3f} us)")
 

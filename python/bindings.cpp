@@ -9,6 +9,7 @@
 // into that memory after checking dtype and shape. The trajectory, the
 // model's parameter arrays and rnea's tau are copies (new arrays).
 #include <atomic>
+#include <chrono>
 #include <limits>
 #include <cstdio>
 #include <memory>
@@ -555,16 +556,15 @@ PYBIND11_MODULE(_snakesim, m) {
       "O(nbody). Needed before aba, rnea, crba.");
   m.def(
       "aba",
-      [](const Model& mo, py::object data) {
-        Data& d = data.cast<Data&>();
+      [](const Model& mo, Data& d) {
         checkData(mo, d);
         aba(mo, d);
-        return vectorView(d.qacc, data);
       },
       py::arg("model"), py::arg("data"),
-      "aba(model, data) -> data.qacc\n\nForward dynamics by the articulated-body algorithm, O(nbody) (paper 003 eqs "
+      "aba(model, data)\n\nForward dynamics by the articulated-body algorithm, O(nbody) (paper 003 eqs "
       "26-33): accelerations (m/s^2, rad/s^2) from tau = data.qfrc_actuator + data.qfrc_passive (N m) at data.q, "
-      "data.v. Needs forward_kinematics. Returns data.qacc (a view, no copy).");
+      "data.v. Needs forward_kinematics. Writes data.qacc; returns None (read data.qacc, a view: returning a new view "
+      "each call would cost about 1 us).");
   m.def(
       "rnea",
       [](const Model& mo, Data& d, const py::handle& qacc) {
@@ -607,6 +607,18 @@ PYBIND11_MODULE(_snakesim, m) {
         return py::make_tuple(c.x(), c.y());
       },
       py::arg("model"), py::arg("data"), "Centre of mass (x, y) of the robot in world axes (m). Needs forward_kinematics.");
+
+  m.def(
+      "_time_aba",
+      [](const Model& mo, Data& d, long calls) {
+        // bench/python_bench.py: the same aba loop in C++, for the Python call's own share
+        checkData(mo, d);
+        const auto t0 = std::chrono::steady_clock::now();
+        for (long i = 0; i < calls; ++i) aba(mo, d);
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / static_cast<double>(calls);
+      },
+      py::arg("model"), py::arg("data"), py::arg("calls"),
+      "Seconds per aba(model, data) call in a C++ loop (for bench/python_bench.py).");
 
   // ---- force laws ------------------------------------------------------------------
   m.def(

@@ -69,8 +69,10 @@ def test_aba_rnea_crba_agree(system):
     data.v = rng.uniform(-1, 1, model.nv)
     data.qfrc_actuator = rng.uniform(-0.1, 0.1, model.nv)
     snakesim.forward_kinematics(model, data)
-    qacc = snakesim.aba(model, data).copy()
-    assert np.shares_memory(snakesim.aba(model, data), data.qacc)
+    view = data.qacc
+    assert snakesim.aba(model, data) is None
+    assert np.shares_memory(view, data.qacc)      # aba wrote into the memory the view shows
+    qacc = view.copy()
     # rnea(aba(tau)) == tau
     tau = snakesim.rnea(model, data, qacc)
     assert np.max(np.abs(tau - data.qfrc_actuator)) < DYNAMICS_TOL

@@ -28,6 +28,7 @@ def test_thousand_runs_do_not_leak():
         snakesim.forward_kinematics(system.model, data)
         snakesim.aba(system.model, data)
         snakesim.crba(system.model, data)
+        _ = data.q, data.qacc, data.M  # views hold their Data alive, and let it go
 
     for _ in range(100):
         one()

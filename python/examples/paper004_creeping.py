@@ -15,7 +15,7 @@ from _common import EXPERIMENTS, arguments, link_polygon
 
 args = arguments(__doc__)
 duration = 1.0 if args.quick else 8.0
-fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+fig, axes = plt.subplots(1, 2, figsize=(9, 6), sharey=True)
 for ax, case in zip(axes, ("case1", "case2")):
     sc = snakesim.load(EXPERIMENTS / f"paper004_{case}.yaml", set={"run.duration": duration})
     res = snakesim.run(sc)
@@ -28,11 +28,11 @@ for ax, case in zip(axes, ("case1", "case2")):
         ax.plot(x, y, color=plt.cm.viridis(row / len(t)), lw=1.5)
     ax.plot(traj["com_x_m"], traj["com_y_m"], "k--", lw=1, label="centre of mass")
     ax.set_aspect("equal")
-    ax.set_ylabel("y (m)")
+    ax.set_xlabel("x (m)")
     ax.set_title(f"{case}: {sc.description.split(':')[1].split(',')[0].strip()}, "
                  f"{res.metrics['forward_distance_m']:.3g} m forward in {duration:g} s")
     ax.legend(loc="upper left")
-axes[-1].set_xlabel("x (m)")
+axes[0].set_ylabel("y (m)")
 fig.suptitle("Paper 004 Fig. 4: creeping locomotion on two grounds")
 fig.tight_layout()
 path = f"{args.out}/paper004_fig4_creeping.png"

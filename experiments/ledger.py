@@ -1,0 +1,431 @@
+#!/usr/bin/python3
+"""The reproduction ledger: every headline number of the five papers beside snakesim's.
+
+Usage:
+  ledger.py run SNAKESIM OUTDIR [--quick] [--jobs N] [--test-bin DIR] [--reuse]
+      runs the paper experiments (in parallel, with progress) and writes
+      OUTDIR/ledger.csv and OUTDIR/reproduction.md; --reuse keeps the runs
+      already under OUTDIR/runs (a failed run is always rerun)
+  ledger.py markdown LEDGER.csv OUT.md
+      writes the markdown page from a ledger
+  ledger.py check LEDGER.csv PAGE.md
+      exit 1 when PAGE.md is not what `markdown` makes of LEDGER.csv
+
+The tolerances are fixed in TOLERANCES below, before any result is read;
+`status` is decided from them alone. --quick uses coarse grids and short runs
+(for tests of the script, never for the committed ledger).
+"""
+import csv, io, json, os, subprocess, sys, time
+from concurrent.futures import ThreadPoolExecutor, as_completed
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+COLUMNS = ["paper", "figure_or_table", "quantity", "unit", "paper_value", "snakesim_value", "reading", "tolerance",
+           "status"]
+STATUSES = ("reproduced", "trend_reproduced", "differs", "not_applicable")
+
+# ---- tolerances, set before looking at any result ----------------------------
+# kind rel: |s - p| <= tol |p|; abs: |s - p| <= tol; sign: same sign as the paper
+# (the trend; only for effects, changes and gains, where the sign is the
+# trend); digits: equal to the paper's printed digits (half a unit of its
+# last digit; paper value given as text); all: every case holds; bool: equal; info: the paper prints no
+# number to compare (not_applicable, the value is shown). A rel/abs row that misses its
+# tolerance but has the paper's sign (trend_sign) is trend_reproduced.
+TOLERANCES = {
+    "000_flat_speed": ("rel", 0.10, False),
+    "000_friction_speed": ("rel", 0.25, True),
+    "000_friction_torque": ("rel", 0.25, True),
+    "000_stair_climbed": ("bool", None, False),
+    "000_stair_speed": ("rel", 0.10, False),
+    "000_kc_gain": ("rel", 0.25, True),
+    "000_best_kc": ("abs", 1.0, False),
+    "001_coefficient": ("digits", None, False),
+    "001_prop": ("all", None, False),
+    "002_energy": ("rel", 0.10, False),
+    "003_distance": ("rel", 0.25, False),
+    "004_creep": ("sign", None, False),
+    "004_slip": ("info", None, False),
+}
+
+
+def tolText(key):
+    kind, tol, trend = TOLERANCES[key]
+    if kind == "rel":
+        return f"{tol * 100:g} % of the paper" + ("; sign for the trend" if trend else "")
+    if kind == "abs":
+        return f"+-{tol:g}"
+    if kind == "digits":
+        return "the printed digits"
+    return {"info": "none (the paper prints curves only)", "bool": "equal", "all": "every case holds (most: trend)", "sign": "same sign (trend only)"}[kind]
+
+
+def decide(key, paper, value):
+    """Status of one row from its tolerance (TOLERANCES) alone."""
+    kind, tol, trend = TOLERANCES[key]
+    if value is None:
+        return "not_applicable"
+    if kind == "info":
+        return "not_applicable"
+    if kind == "bool":
+        return "reproduced" if bool(paper) == bool(value) else "differs"
+    if kind == "all":
+        held, total = value
+        return "reproduced" if held == total else ("trend_reproduced" if 2 * held > total else "differs")
+    if kind == "sign":
+        return "trend_reproduced" if value > 0 else "differs"
+    if kind == "digits":
+        mant = paper.lower().split("e")[0]
+        exp = int(paper.lower().split("e")[1]) if "e" in paper.lower() else 0
+        decimals = len(mant.split(".")[1]) if "." in mant else 0
+        return "reproduced" if abs(value - float(paper)) <= 0.5 * 10.0 ** (exp - decimals) else "differs"
+    err = abs(value - paper) / (abs(paper) if kind == "rel" else 1.0)
+    if err <= tol:
+        return "reproduced"
+    if trend and value * paper > 0:
+        return "trend_reproduced"
+    return "differs"
+
+
+# ---- the readings: which one the ledger prefers, and why ----------------------
+READINGS = [
+    ("000 link length", "`robot.link_length` 0.07 / 0.14 m",
+     "0.14 m: the paper's kinematics write l_i = 2l with l = 0.07 m in H (paper 000 eqs 2-5); its flat and stair "
+     "speeds are reached with 0.14 m and missed by half with 0.07 m"),
+    ("001 control-oriented l", "`environment.water.l_reading: half_length | link_length`",
+     "link_length: Table 2 defines l of the control-oriented model as the length of a link (Table 1's l is the "
+     "complex model's half length)"),
+    ("002 eq 14", "metrics `energy_per_distance_J_per_m` (absolute joint power), `_printed_` (sum tau_i omega_i, "
+     "signed link rates), `_net_` (net joint work)",
+     "absolute joint power: the printed form is signed and can be negative, which an energy cannot; net work "
+     "hides the braking the actuators do"),
+    ("004 static friction axis", "`environment.ground.f_static_t/l_t` or `f_static_n/l_n` (coulomb_static)",
+     "normal: the text's subscripts and Simulation Three's grouping put the 5 N static force on the normal axis; "
+     "the experiment files keep the tangential reading and the ledger runs both"),
+    ("004 serpenoid phase", "`gait.phase_reference: paper002 | paper004`",
+     "paper004 for paper 004's runs: its eq 8 integrates the curvature mid-link to mid-link (no -K_n pi / n)"),
+]
+
+
+def row(paper, fig, quantity, unit, paper_value, value, reading, key, fmt="{:.4g}", note=""):
+    status = decide(key, paper_value, value) if value is not None else "not_applicable"
+    def show(v):
+        if v is None:
+            return note or "n/a"
+        if isinstance(v, bool):
+            return "yes" if v else "no"
+        if isinstance(v, tuple):
+            return f"{v[0]} of {v[1]} cases"
+        if isinstance(v, str):
+            return v
+        return fmt.format(v)
+    return {"paper": paper, "figure_or_table": fig, "quantity": quantity, "unit": unit,
+            "paper_value": show(paper_value), "snakesim_value": show(value), "reading": reading,
+            "tolerance": tolText(key), "status": status}
+
+
+# ---- running snakesim ----------------------------------------------------------
+class Runner:
+    def __init__(self, exe, out, jobs, reuse=False):
+        self.exe, self.out, self.jobs, self.reuse = exe, out, jobs, reuse
+        self.tasks = {}
+
+    def run(self, name, scenario, sets=()):
+        self.tasks[name] = ["run", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name)] + \
+                           [x for s in sets for x in ("--set", s)]
+
+    def sweep(self, name, scenario, grids, sets=()):
+        self.tasks[name] = ["sweep", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name)] + \
+                           [x for g in grids for x in ("--grid", g)] + [x for s in sets for x in ("--set", s)]
+
+    def execute(self):
+        start = time.time()
+        done, failed = 0, {}
+        def one(name):
+            t0 = time.time()
+            folder = os.path.join(self.out, name)
+            if self.reuse and any(os.path.exists(os.path.join(folder, f)) for f in ("summary.json", "results.csv")):
+                return name, 0, [], 0.0
+            r = subprocess.run([self.exe] + self.tasks[name], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                               text=True)
+            return name, r.returncode, r.stderr.strip().splitlines()[-1:] , time.time() - t0
+        with ThreadPoolExecutor(max_workers=self.jobs) as ex:
+            for f in as_completed([ex.submit(one, n) for n in self.tasks]):
+                name, rc, err, dt = f.result()
+                done += 1
+                if rc != 0:
+                    failed[name] = err[0] if err else f"exit {rc}"
+                print(f"[{done}/{len(self.tasks)}] {name}: {'ok' if rc == 0 else 'FAILED ' + failed[name]} "
+                      f"({dt:.1f} s; {time.time() - start:.0f} s in all)", flush=True)
+        self.failed = failed
+
+    def summary(self, name):
+        if name in self.failed:
+            return None
+        return json.load(open(os.path.join(self.out, name, "summary.json")))
+
+    def metric(self, name, key):
+        s = self.summary(name)
+        return None if s is None or not s.get("completed", True) else s["metrics"][key]
+
+    def trajectory(self, name):
+        return list(csv.DictReader(open(os.path.join(self.out, name, "trajectory.csv"))))
+
+    def results(self, name):
+        if name in self.failed:
+            return None
+        return list(csv.DictReader(open(os.path.join(self.out, name, "results.csv"))))
+
+
+def negPeak(rows, col, t0=4.0, period=2.0):
+    """Mean over whole gait cycles after t0 of the cycle minimum of a column (paper 000 head spring torque)."""
+    cycles = {}
+    for r in rows:
+        t = float(r["time_s"])
+        if t >= t0:
+            k = int((t - t0) // period)
+            cycles[k] = min(cycles.get(k, 1e9), float(r[col]))
+    full = [v for k, v in cycles.items() if k < max(cycles)]
+    return sum(full) / len(full)
+
+
+# ---- the experiments ------------------------------------------------------------
+LINK_LENGTHS = (0.07, 0.14)
+STAIR_END_M = 0.47 + 0.11  # paper000_stair.yaml: the stair's far edge
+P001_GRIDS = {"alpha": "gait.alpha=0.0872664626:1.0471975512:0.0872664626",
+              "omega": "gait.omega=0.5235987756:3.6651914292:0.5235987756",
+              "delta": "gait.delta=0.1745329252:1.5707963268:0.1745329252"}
+P001_QUICK = {"alpha": "gait.alpha=[0.0872664626,0.1745329252,0.2617993878]",
+              "omega": "gait.omega=[0.5235987756,1.5707963268]",
+              "delta": "gait.delta=[0.1745329252,0.5235987756,1.5707963268]"}
+P001_MODELS = {"complex": ("paper001_complex.yaml", []),
+               "co_half": ("paper001_control_oriented.yaml", ["environment.water.l_reading=half_length"]),
+               "co_link": ("paper001_control_oriented.yaml", ["environment.water.l_reading=link_length"]),
+               "robot": ("paper001_robot.yaml", [])}
+P001_MODEL_TEXT = {"complex": ("complex model", "-"), "co_half": ("control-oriented model", "l = link_length / 2"),
+                   "co_link": ("control-oriented model", "l = link_length"), "robot": ("robot-like case", "-")}
+P004_AXES = {"tangential": ["environment.ground.f_static_n=0", "environment.ground.l_n=0"],
+             "normal": ["environment.ground.f_static_t=0", "environment.ground.l_t=0",
+                        "environment.ground.f_static_n=5", "environment.ground.l_n=1.0e-5"]}
+
+
+def plan(r, quick):
+    short = ["run.duration=6"] if quick else []
+    for L in LINK_LENGTHS:
+        ll = [f"robot.link_length={L}"]
+        r.run(f"p000_flat_{L}", "paper000_flat.yaml", ll + short)
+        r.run(f"p000_flat040_{L}", "paper000_flat_mu040.yaml", ll + short)
+        r.run(f"p000_stair0_{L}", "paper000_stair.yaml", ll + ["controller.k_c=0"] + short)
+        r.run(f"p000_stair10_{L}", "paper000_stair.yaml", ll + ["controller.k_c=10.1"] + short)
+        r.sweep(f"p000_kc_{L}", "paper000_stair.yaml", ["controller.k_c=0:15:1.5" if quick else "controller.k_c=0:15:0.1"],
+                ll + short)
+    grids = P001_QUICK if quick else P001_GRIDS
+    for m, (sc, sets) in P001_MODELS.items():
+        shape = ["gait.pattern=[lateral_undulation,eel_like]"]
+        if m != "robot":
+            shape = ["robot.links=[5,10,20]"] + shape
+        for p, g in grids.items():
+            r.sweep(f"p001_{m}_{p}", sc, shape + [g], sets + (["run.duration=6"] if quick else []))
+    for fr in ("coulomb", "viscous"):
+        r.run(f"p002_{fr}", f"paper002_{fr}.yaml", ["run.duration=4"] if quick else [])
+    r.run("p003_locomotion", os.path.join("drafts", "paper003_locomotion.yaml"), ["run.duration=2"] if quick else [])
+    for case in ("case1", "case2"):
+        for axis, sets in P004_AXES.items():
+            for phase in ("paper002", "paper004"):
+                r.run(f"p004_{case}_{axis}_{phase}", f"paper004_{case}.yaml",
+                      sets + [f"gait.phase_reference={phase}"] + (["run.duration=2"] if quick else []))
+    r.run("p004_torque_wave", "paper004_torque_wave.yaml", ["run.duration=2"] if quick else [])
+
+
+def propositions(r, m):
+    """Paper 001 Props 2-4 over (N, gait) cases of one model: (held, total) per claim."""
+    def cases(name, x, y):
+        rows = r.results(name)
+        if rows is None:
+            return None
+        by = {}
+        for row_ in rows:
+            by.setdefault((row_.get("robot.links", ""), row_["gait.pattern"]), []).append(
+                (float(row_[x]), float(row_[y])))
+        return [sorted(v) for v in by.values()]
+    def count(cs, test):
+        return None if cs is None else (sum(1 for c in cs if test([y for _, y in c])), len(cs))
+    rising = lambda ys: all(b > a for a, b in zip(ys, ys[1:]))
+    falling = lambda ys: all(b < a for a, b in zip(ys, ys[1:]))
+    v, P = "average_speed_m_per_s", "average_power_cycles_W"
+    return [
+        ("Prop 2.1, 4", "velocity rises with omega", count(cases(f"p001_{m}_omega", "gait.omega", v), rising)),
+        ("Prop 2.2", "velocity rises with alpha (first three alpha)",
+         count(cases(f"p001_{m}_alpha", "gait.alpha", v), lambda ys: rising(ys[:3]))),
+        ("Prop 2.4", "interior maximum of velocity in delta",
+         count(cases(f"p001_{m}_delta", "gait.delta", v), lambda ys: 0 < ys.index(max(ys)) < len(ys) - 1)),
+        ("Prop 3", "power rises with alpha", count(cases(f"p001_{m}_alpha", "gait.alpha", P), rising)),
+        ("Prop 3", "power rises with omega", count(cases(f"p001_{m}_omega", "gait.omega", P), rising)),
+        ("Prop 3", "power falls with delta", count(cases(f"p001_{m}_delta", "gait.delta", P), falling)),
+    ]
+
+
+def coefficients(test_bin):
+    exe = os.path.join(test_bin, "hydrodynamics_test")
+    if not os.path.exists(exe):
+        return {}
+    out = subprocess.run([exe, "--gtest_filter=Hydrodynamics.GeometryFormulasReproducePaper001Coefficients"],
+                         capture_output=True, text=True).stdout
+    return {w[1]: float(w[2]) for w in (line.split() for line in out.splitlines()) if w and w[0] == "ledger_coefficient"}
+
+
+def rows(r, test_bin):
+    out = []
+    # paper 000
+    for L in LINK_LENGTHS:
+        rd = f"link_length {L} m"
+        v = {k: r.metric(f"p000_{k}_{L}", "forward_velocity_m_per_s") for k in ("flat", "flat040", "stair0", "stair10")}
+        cm = {k: (None if x is None else 100 * x) for k, x in v.items()}
+        out.append(row("000", "sec. 4.1", "flat-ground speed, mu 0.82", "cm/s", 2.18, cm["flat"], rd, "000_flat_speed"))
+        eff = None if None in (cm["flat"], cm["flat040"]) else 100 * (cm["flat"] / cm["flat040"] - 1)
+        out.append(row("000", "sec. 4.1", "speed change, mu 0.40 -> 0.82", "%", 13.7, eff, rd, "000_friction_speed"))
+        tq = None
+        if None not in (v["flat"], v["flat040"]):
+            n82 = negPeak(r.trajectory(f"p000_flat_{L}"), "spring_tau_5_Nm")
+            n40 = negPeak(r.trajectory(f"p000_flat040_{L}"), "spring_tau_5_Nm")
+            tq = 100 * (abs(n40) / abs(n82) - 1)
+        out.append(row("000", "Fig. 6", "head spring torque peak change, mu 0.82 -> 0.40", "%", 16.3, tq, rd,
+                       "000_friction_torque"))
+        climbed = None
+        if v["stair10"] is not None:
+            climbed = float(r.trajectory(f"p000_stair10_{L}")[-1]["base_x_m"]) > STAIR_END_M
+        out.append(row("000", "sec. 4.2", "stair climbed, k_c 10.1", "", True, climbed, rd, "000_stair_climbed"))
+        out.append(row("000", "sec. 4.2", "mean speed over the stair run, k_c 10.1", "cm/s", 2.13,
+                       cm["stair10"] if climbed else None, rd, "000_stair_speed", note="not climbed"))
+        gain = None if None in (cm["stair0"], cm["stair10"]) else 100 * (cm["stair10"] / cm["stair0"] - 1)
+        out.append(row("000", "Fig. 9", "speed gain of k_c 10.1 over k_c 0", "%", 24.8, gain, rd, "000_kc_gain"))
+        sw = r.results(f"p000_kc_{L}")
+        best = None if sw is None else float(max(sw, key=lambda x: float(x["forward_velocity_m_per_s"]))["controller.k_c"])
+        out.append(row("000", "Fig. 9", "best k_c of the sweep 0..15", "", 10.1, best, rd, "000_best_kc"))
+    # paper 001
+    co = coefficients(test_bin)
+    printed = {"c_t": "0.2639", "c_n": "4.2", "mu_n": "0.3957", "lambda1": "2.2988e-7", "lambda2": "4.3103e-4"}
+    for k, p in printed.items():
+        out.append(row("001", "Table 1", f"{k} from ref. [2]'s geometry formulas", "SI", p, co.get(k),
+                       "l = link_length / 2 (0.07 m)", "001_coefficient", fmt="{:.6g}", note="hydrodynamics_test not built"))
+    for m in P001_MODELS:
+        model, reading = P001_MODEL_TEXT[m]
+        for fig, claim, held in propositions(r, m):
+            out.append(row("001", fig, f"{model}: {claim}", "cases (N, gait)", "holds", held, reading, "001_prop"))
+    # paper 002: eq 14, three readings
+    paper002 = {"coulomb": 5.44, "viscous": 2.7557}
+    for fr, p in paper002.items():
+        for key, reading in (("energy_per_distance_J_per_m", "absolute joint power (preferred)"),
+                             ("energy_per_distance_printed_J_per_m", "as printed: sum tau_i omega_i, signed"),
+                             ("energy_per_distance_net_J_per_m", "net joint work")):
+            out.append(row("002", f"Table {2 if fr == 'coulomb' else 3}, row 1",
+                           f"energy per distance, {fr} friction", "J/m", p, r.metric(f"p002_{fr}", key), reading,
+                           "002_energy"))
+    # paper 003 (only if a runnable scenario exists; the muscle bench is not a scenario)
+    d3 = r.metric("p003_locomotion", "com_displacement_m")
+    why = r.failed.get("p003_locomotion", "").split(": error: ")[-1][:160]
+    out.append(row("003", "Fig. 27", "distance in 36 s", "mm", 100.0, None if d3 is None else 1000 * d3,
+                   "experiments/drafts/paper003_locomotion.yaml", "003_distance",
+                   note="no runnable scenario yet (" + why + ")"))
+    # paper 004
+    for case in ("case1", "case2"):
+        for axis in P004_AXES:
+            for phase in ("paper002", "paper004"):
+                n = f"p004_{case}_{axis}_{phase}"
+                rd = f"static force {axis}; phase {phase}"
+                out.append(row("004", f"simulation one, {case.replace('case', 'case ')}", "forward distance in 8 s",
+                               "m", "creeps forward", r.metric(n, "forward_distance_m"), rd, "004_creep"))
+                out.append(row("004", f"simulation one, {case.replace('case', 'case ')}",
+                               "normal slip distance per link", "m", "curve only", r.metric(n, "normal_slip_distance_m"),
+                               rd, "004_slip"))
+    d = r.metric("p004_torque_wave", "forward_distance_m")
+    out.append(row("004", "simulation two", "torque wave: forward distance", "m", "creeps forward", d,
+                   "no joint limits", "004_creep"))
+    if d is not None:
+        traj = r.trajectory("p004_torque_wave")
+        cols = [c for c in traj[0] if c.startswith("phi_") and c.endswith("_rad") and not c.startswith("phi_ref")]
+        turn = max(abs(float(x[c])) for x in traj for c in cols) * 180 / 3.141592653589793
+        creeps = d > 0 and turn < 180
+        out.append({"paper": "004", "figure_or_table": "simulation two", "quantity": "torque wave: largest joint angle",
+                    "unit": "deg", "paper_value": "creeping (bounded joints)", "snakesim_value": f"{turn:.4g}",
+                    "reading": "no joint limits", "tolerance": "below 180 deg",
+                    "status": "trend_reproduced" if creeps else "differs"})
+    return out
+
+
+# ---- the markdown page -----------------------------------------------------------
+def cell(text):
+    """A markdown table cell: a | inside it is escaped."""
+    return text.replace("|", "\\|")
+
+
+def markdown(ledger_rows):
+    b = io.StringIO()
+    b.write("# Reproduction ledger\n\n")
+    b.write("Generated by `experiments/ledger.py markdown docs/reproduction_ledger.csv docs/reproduction.md` from the\n"
+            "ledger that `experiments/reproduce.sh` writes (out/reproduction/ledger.csv, committed as\n"
+            "docs/reproduction_ledger.csv). Do not edit by hand: the ctest `reproduction_ledger_docs` fails when this\n"
+            "page and the committed ledger disagree. Tolerances are fixed in `TOLERANCES` of experiments/ledger.py\n"
+            "before the results are read; the status follows from them alone.\n\n")
+    counts = {s: sum(1 for x in ledger_rows if x["status"] == s) for s in STATUSES}
+    b.write("| status | rows |\n|---|---|\n" + "".join(f"| {s} | {counts[s]} |\n" for s in STATUSES) + "\n")
+    b.write("## Readings\n\nWhere a paper can be read two ways, the choice is a scenario key and the ledger runs "
+            "both.\n\n| reading | key | preferred, and why |\n|---|---|---|\n")
+    for name, key, why in READINGS:
+        b.write(f"| {cell(name)} | {cell(key)} | {cell(why)} |\n")
+    for paper in sorted({x["paper"] for x in ledger_rows}):
+        b.write(f"\n## Paper {paper}\n\n| figure or table | quantity | unit | paper | snakesim | reading | tolerance "
+                "| status |\n|---|---|---|---|---|---|---|---|\n")
+        for x in ledger_rows:
+            if x["paper"] == paper:
+                b.write("| " + " | ".join(cell(x[c]) for c in COLUMNS[1:]) + " |\n")
+    return b.getvalue()
+
+
+def readLedger(path):
+    with open(path, newline="") as f:
+        got = list(csv.DictReader(f))
+    for i, x in enumerate(got, start=2):
+        if list(x) != COLUMNS:
+            sys.exit(f"{path}:{i}: columns: expected {','.join(COLUMNS)}")
+        if x["status"] not in STATUSES:
+            sys.exit(f"{path}:{i}: status: '{x['status']}' is not one of {', '.join(STATUSES)}")
+    return got
+
+
+def main(argv):
+    if len(argv) >= 3 and argv[0] == "markdown":
+        text = markdown(readLedger(argv[1]))
+        open(argv[2], "w").write(text)
+        return 0
+    if len(argv) >= 3 and argv[0] == "check":
+        want = markdown(readLedger(argv[1]))
+        have = open(argv[2]).read() if os.path.exists(argv[2]) else ""
+        if want != have:
+            print(f"{argv[2]}: does not match {argv[1]}; regenerate with: experiments/ledger.py markdown "
+                  f"{argv[1]} {argv[2]}")
+            return 1
+        return 0
+    if len(argv) >= 3 and argv[0] == "run":
+        exe, out = argv[1], argv[2]
+        quick = "--quick" in argv
+        jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
+        test_bin = argv[argv.index("--test-bin") + 1] if "--test-bin" in argv else os.path.dirname(exe)
+        os.makedirs(out, exist_ok=True)
+        r = Runner(exe, os.path.join(out, "runs"), jobs, reuse="--reuse" in argv)
+        plan(r, quick)
+        r.execute()
+        got = rows(r, test_bin)
+        tmp = os.path.join(out, "ledger.csv.tmp")
+        with open(tmp, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
+            w.writeheader()
+            w.writerows(got)
+        os.replace(tmp, os.path.join(out, "ledger.csv"))
+        open(os.path.join(out, "reproduction.md"), "w").write(markdown(got))
+        print(f"ledger: {os.path.join(out, 'ledger.csv')} ({len(got)} rows)")
+        return 0
+    print(__doc__.strip().split("\n\n")[1], file=sys.stderr)
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -29,9 +29,11 @@ void serpenoidReference(const SerpenoidGait& g, int n, double L, double t, Joint
   // phi_i = -2 alpha sin(K_n pi / n) sin(2 K_n pi s / L + 2 K_n pi i / n - K_n pi / n)
   const double A = -2.0 * g.alpha * std::sin(g.K_n * pi / n);
   const double k = 2.0 * g.K_n * pi / L;
+  // paper 004 eq 8: phi_i = -2 alpha sin(K_n pi / n) sin(2 K_n pi s / L + 2 K_n pi i / n), no -K_n pi / n
+  const double shift = g.phase_reference == SerpenoidGait::PhaseReference::kPaper004 ? 0.0 : g.K_n * pi / n;
   for (int j = 0; j < n - 1; ++j) {
     const int i = j + 1;  // paper joint index
-    const double psi = k * cm.s + 2.0 * g.K_n * pi * i / n - g.K_n * pi / n;
+    const double psi = k * cm.s + 2.0 * g.K_n * pi * i / n - shift;
     const double sp = std::sin(psi), cp = std::cos(psi);
     ref.phi[j] = A * sp;
     // paper 002 eq 4 (derived: the extraction shows sin for cos)
@@ -59,6 +61,13 @@ void describe(Archive& a, SerpenoidGait& g) {
            {"m/s^2", "a of paper 004's trapezoidal profile (s'' = a for t < T/10, 0 until 9T/10, -a until T); 0 = constant speed",
             "paper 004 sec. 4"});
   a.number("profile_T", g.profile_T, Bound::kPositive, {"s", "T of paper 004's profile", "paper 004 sec. 4"});
+  std::string phase = g.phase_reference == SerpenoidGait::PhaseReference::kPaper004 ? "paper004" : "paper002";
+  a.choice("phase_reference", phase, {"paper002", "paper004"},
+           {"", "joint phase: paper002 integrates the curvature over link i (2 K_n pi i/n - K_n pi/n), paper004 "
+                "mid-link to mid-link (2 K_n pi i/n)",
+            "paper 002 eq 3, paper 004 eq 8"});
+  g.phase_reference = phase == "paper004" ? SerpenoidGait::PhaseReference::kPaper004
+                                          : SerpenoidGait::PhaseReference::kPaper002;
 }
 
 namespace {

@@ -25,6 +25,8 @@ LocomotionSample locomotionSample(const Model& model, const Data& data) {
     // paper 001 eq 27 integrand |u_i phi_i'|, and the net power u_i phi_i'
     s.power_abs += std::abs(tau * data.v[d]);
     s.power_net += tau * data.v[d];
+    // paper 002 eq 14 as printed: tau_i times the absolute rate of link i (signed)
+    s.power_printed += tau * data.V[model.link_body[j]][0];
     // paper 004 eq 13: square-sum of torques
     s.tau_sq += tau * tau;
   }
@@ -52,6 +54,7 @@ void MetricsAccumulator::update(double t, const LocomotionSample& s) {
   const double de_abs = 0.5 * h * (s.power_abs + prev_.power_abs);
   e_abs_ += de_abs;
   e_net_ += 0.5 * h * (s.power_net + prev_.power_net);
+  e_printed_ += 0.5 * h * (s.power_printed + prev_.power_printed);
   tau_sq_int_ += 0.5 * h * (s.tau_sq + prev_.tau_sq);
   slip_int_ += 0.5 * h * (s.slip + prev_.slip);
   // energy at the end of each whole gait cycle (linear within the step)
@@ -96,6 +99,9 @@ Metrics MetricsAccumulator::finish(double t, const LocomotionSample& s, double w
   if (m.com_displacement_m > 0.0) {
     // paper 002 eq 14: energy over distance travelled
     m.energy_per_distance_J_per_m = e_abs_ / m.com_displacement_m;
+    // paper 002 eq 14, the other two readings: as printed (signed link rates) and net joint work
+    m.energy_per_distance_printed_J_per_m = e_printed_ / m.com_displacement_m;
+    m.energy_per_distance_net_J_per_m = e_net_ / m.com_displacement_m;
     m.cost_of_transport = e_abs_ / (weight * m.com_displacement_m);
   }
   // paper 004 eq 13, as derived (the extraction lost the formula): distance
@@ -117,6 +123,8 @@ std::vector<std::pair<std::string, double>> metricValues(const Metrics& m) {
           {"average_power_cycles_W", m.average_power_cycles_W.value_or(std::nan(""))},
           {"gait_cycles", static_cast<double>(m.gait_cycles)},
           {"energy_per_distance_J_per_m", m.energy_per_distance_J_per_m},
+          {"energy_per_distance_printed_J_per_m", m.energy_per_distance_printed_J_per_m},
+          {"energy_per_distance_net_J_per_m", m.energy_per_distance_net_J_per_m},
           {"cost_of_transport", m.cost_of_transport},
           {"mean_square_torque_N2m2", m.mean_square_torque_N2m2},
           {"mean_normal_slip_m_per_s", m.mean_normal_slip_m_per_s},

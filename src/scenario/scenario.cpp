@@ -435,7 +435,8 @@ void deriveWater(Scenario& sc) {
   if (!sc.water.control_oriented) return;
   ControlOrientedParams& p = sc.water.co;
   p.links = sc.robot.links;
-  p.l = 0.5 * sc.robot.length.at(0);
+  // paper 001: l of eqs 15-20 is Table 1's half length or Table 2's link length (environment.water.l_reading)
+  p.l = (p.l_reading == ControlOrientedParams::LReading::kLinkLength ? 1.0 : 0.5) * sc.robot.length.at(0);
   p.m = sc.robot.mass.at(0);
   p.g = sc.robot.g > 0.0 ? sc.robot.g : 9.81;
 }
@@ -523,6 +524,7 @@ void describe(Archive& a, Scenario& sc) {
   // robot: a chain of N links (model/model.hpp SnakeParams)
   a.section("robot", [&](Archive& r) {
     describe(r, sc.robot);
+    describe(r, sc.joint_limit, sc.robot.links - 1);
     bool given = false;
     r.section("actuators", [&](Archive& act) {
       act.variant("type", sc.actuators.tag, sc.actuators.params, actuatorRegistry(), "actuators type",

@@ -244,6 +244,13 @@ void describe(Archive& a, ControlOrientedParams& p) {
   a.number("lambda1", p.lambda1, Bound::kNonNegative, {"1/s", "lambda~_1, rotational drag", "paper 001 eqs 17, 19f"});
   a.number("lambda2", p.lambda2, Bound::kNonNegative, {"", "lambda~_2, joint-to-turning gain", "paper 001 eq 19f"});
   a.number("lambda3", p.lambda3, Bound::kNonNegative, {"", "lambda~_3, rotational added mass", "paper 001 eqs 17, 19f"});
+  std::string l_reading = p.l_reading == ControlOrientedParams::LReading::kLinkLength ? "link_length" : "half_length";
+  a.choice("l_reading", l_reading, {"half_length", "link_length"},
+           {"", "l of eqs 15-20 from robot.link_length: half of it (Table 1's l, the complex model's; default) or "
+                "all of it (Table 2: \"the length of a link\"); docs/reproduction.md runs both",
+            "paper 001 Table 2, eqs 15-20"});
+  p.l_reading = l_reading == "link_length" ? ControlOrientedParams::LReading::kLinkLength
+                                           : ControlOrientedParams::LReading::kHalfLength;
   a.number("gait_scale", p.gait_scale, Bound::kAny,
            {"m/rad", "metres of joint coordinate per rad of the gait (default l = link_length / 2: a joint angle phi "
                      "moves the next link's CoM sideways by about l phi; 1 applies eq 22 unchanged)",

@@ -1,3 +1,4 @@
+#include <cstdio>
 // Hydrodynamic force law of paper 001 (eqs 5-10) and its ForceElement.
 #include "snakesim/sim/run_scenario.hpp"
 #include "snakesim/environment/hydrodynamics.hpp"
@@ -76,6 +77,10 @@ TEST(Hydrodynamics, GeometryFormulasReproducePaper001Coefficients) {
   EXPECT_EQ(c.c_t2, c.c_t);
   EXPECT_EQ(c.c_n2, c.c_n);
   EXPECT_NEAR(g.rho * std::numbers::pi * g.a * g.b * 2.0 * g.half_length / 0.6597, 1.0, kPaperDigits);
+  // the values, for experiments/ledger.py (docs/reproduction.md)
+  std::printf("ledger_coefficient c_t %.10g\nledger_coefficient c_n %.10g\nledger_coefficient mu_n %.10g\n"
+              "ledger_coefficient lambda1 %.10g\nledger_coefficient lambda2 %.10g\nledger_coefficient lambda3 %.10g\n",
+              c.c_t, c.c_n, c.mu_n, c.lambda1, c.lambda2, c.lambda3);
 }
 
 TEST(Hydrodynamics, RejectsBadInput) {

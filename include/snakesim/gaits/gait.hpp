@@ -57,6 +57,11 @@ struct SerpenoidGait {
   double speed = 0.1;       ///< s' (m/s) when accel == 0
   double accel = 0.0;       ///< a (m/s^2) of paper 004's profile; 0 = constant speed
   double profile_T = 8.0;   ///< T (s) of paper 004's profile
+  /// Phase of joint i (key phase_reference): paper 002 eq 3 integrates the
+  /// curvature over link i (phase 2 K_n pi i / n - K_n pi / n); paper 004
+  /// eq 8 integrates it mid-link to mid-link (phase 2 K_n pi i / n).
+  enum class PhaseReference { kPaper002, kPaper004 };
+  PhaseReference phase_reference = PhaseReference::kPaper002;
 };
 
 /// General sinusoid (paper 001 eq 22): phi_i* = alpha g(i,n) sin(omega t + (i-1) delta) + phi_0

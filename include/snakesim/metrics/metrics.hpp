@@ -35,6 +35,12 @@ struct Metrics {
   int gait_cycles = 0;
   /// paper 002 eq 14: joint energy over distance travelled (J/m), absolute power.
   double energy_per_distance_J_per_m = 0.0;
+  /// paper 002 eq 14 as printed: integral of sum_i tau_i omega_i, tau_i the
+  /// torque of joint i and omega_i the absolute angular rate of link i (the
+  /// joint's proximal link, same index), signed, over the distance (J/m).
+  double energy_per_distance_printed_J_per_m = 0.0;
+  /// paper 002 eq 14 read as net joint work: energy_net over the distance (J/m).
+  double energy_per_distance_net_J_per_m = 0.0;
   /// Cost of transport: energy_abs / (total mass * g * distance), dimensionless.
   double cost_of_transport = 0.0;
   /// (1/T) integral of sum_i tau_i^2 (N^2 m^2), paper 004 eq 13.
@@ -57,6 +63,7 @@ struct LocomotionSample {
   Vec2 com = Vec2::Zero();  ///< centre of mass (m)
   double power_abs = 0.0;   ///< sum_i |u_i phi_i'| (W), paper 001 eq 27 integrand
   double power_net = 0.0;   ///< sum_i u_i phi_i' (W)
+  double power_printed = 0.0;  ///< sum_i u_i omega_i, omega_i absolute rate of link i (W), paper 002 eq 14 as printed
   double tau_sq = 0.0;      ///< sum_i u_i^2 (N^2 m^2), paper 004 eq 13
   double slip = 0.0;        ///< mean over links of |v_normal| at the CoM (m/s)
 };
@@ -93,7 +100,7 @@ class MetricsAccumulator {
   double t0_ = 0.0;      ///< start of the run (s)
   double t_prev_ = 0.0;
   LocomotionSample prev_{};
-  double e_abs_ = 0.0, e_net_ = 0.0, tau_sq_int_ = 0.0, slip_int_ = 0.0;
+  double e_abs_ = 0.0, e_net_ = 0.0, e_printed_ = 0.0, tau_sq_int_ = 0.0, slip_int_ = 0.0;
   std::optional<double> period_;
   double cycle_energy_ = 0.0, cycle_time_ = 0.0;  ///< energy and time (since t0) at the last whole cycle
   int cycles_ = 0;

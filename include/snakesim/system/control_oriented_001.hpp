@@ -46,6 +46,11 @@ struct ControlOrientedParams {
   /// paper applies eq 22 to phi unchanged: 1.
   double gait_scale = 1.0;
   double g = 9.81;         ///< for the cost of transport only (m/s^2)
+  /// How the scenario sets l from robot.link_length (key l_reading): half the
+  /// link length (Table 1's l, the complex model's) or the link length (Table
+  /// 2 defines l as "the length of a link" for the control-oriented model).
+  enum class LReading { kHalfLength, kLinkLength };
+  LReading l_reading = LReading::kHalfLength;
 };
 
 /// Scenario keys (environment.water for model control_oriented); links, l,

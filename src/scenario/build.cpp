@@ -18,6 +18,7 @@ std::unique_ptr<System> buildSystem(const Scenario& sc) {
   if (sc.terrain.enabled)
     elements.push_back(std::make_unique<TerrainContact>(Terrain(terrainPolygons(sc.terrain)), sc.terrain.contact));
   for (auto& e : actuator_elements) elements.push_back(std::move(e));
+  if (!sc.joint_limit.limit.empty()) elements.push_back(std::make_unique<JointLimit>(sc.joint_limit));
   if (sc.water.enabled && !sc.water.control_oriented) elements.push_back(std::make_unique<Hydrodynamics>(sc.water.hydro));
   ComponentSpec controller = sc.controller;
   controller.tag = controllerTag(sc);

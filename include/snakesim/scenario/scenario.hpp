@@ -19,6 +19,7 @@
 #include "snakesim/environment/contact.hpp"
 #include "snakesim/environment/ground.hpp"
 #include "snakesim/environment/hydrodynamics.hpp"
+#include "snakesim/environment/joint_limit.hpp"
 #include "snakesim/integrators/integrator.hpp"
 #include "snakesim/model/model.hpp"
 #include "snakesim/scenario/run_options.hpp"
@@ -106,6 +107,7 @@ struct Scenario {
   std::string description;
   SnakeParams robot;
   ComponentSpec actuators = RigidJoints{};         ///< robot.actuators (actuators/actuator.hpp)
+  JointLimitParams joint_limit;                    ///< robot.joint_limit* (environment/joint_limit.hpp)
   ComponentSpec ground = CoulombFriction{};               ///< environment.ground (environment/ground.hpp)
   TerrainSpec terrain;                                    ///< environment.terrain
   WaterSpec water;                                        ///< model, environment.water

@@ -88,8 +88,8 @@ def decide(key, paper, value):
 # ---- the readings: which one the ledger prefers, and why ----------------------
 READINGS = [
     ("000 link length", "`robot.link_length` 0.07 / 0.14 m",
-     "0.14 m: the paper's kinematics write l_i = 2l with l = 0.07 m in H (paper 000 eqs 2-5); its flat and stair "
-     "speeds are reached with 0.14 m and missed by half with 0.07 m"),
+     "0.14 m: the paper's kinematics write l_i = 2l, and H holds 2l and l with l = 0.07 m, so its links were "
+     "0.14 m long if the authors put 0.07 m into H; the flat-ground speed agrees only with 0.14 m (rows below)"),
     ("001 control-oriented l", "`environment.water.l_reading: half_length | link_length`",
      "link_length: Table 2 defines l of the control-oriented model as the length of a link (Table 1's l is the "
      "complex model's half length)"),
@@ -189,6 +189,7 @@ def negPeak(rows, col, t0=4.0, period=2.0):
 
 # ---- the experiments ------------------------------------------------------------
 LINK_LENGTHS = (0.07, 0.14)
+TORQUE_WAVE_LIMIT_RAD = 1.0471975511965976  # 60 deg: the ledger's stated limit for paper 004's torque wave
 STAIR_END_M = 0.47 + 0.11  # paper000_stair.yaml: the stair's far edge
 P001_GRIDS = {"alpha": "gait.alpha=0.0872664626:1.0471975512:0.0872664626",
               "omega": "gait.omega=0.5235987756:3.6651914292:0.5235987756",
@@ -233,6 +234,9 @@ def plan(r, quick):
                 r.run(f"p004_{case}_{axis}_{phase}", f"paper004_{case}.yaml",
                       sets + [f"gait.phase_reference={phase}"] + (["run.duration=2"] if quick else []))
     r.run("p004_torque_wave", "paper004_torque_wave.yaml", ["run.duration=2"] if quick else [])
+    # the same with joint limits (paper 004 gives none; 60 deg, the stop's default stiffness and damping)
+    r.run("p004_torque_wave_limit", "paper004_torque_wave.yaml",
+          [f"robot.joint_limit={TORQUE_WAVE_LIMIT_RAD}"] + (["run.duration=2"] if quick else []))
 
 
 def propositions(r, m):
@@ -321,7 +325,7 @@ def rows(r, test_bin):
                            "002_energy"))
     # paper 003 (only if a runnable scenario exists; the muscle bench is not a scenario)
     d3 = r.metric("p003_locomotion", "com_displacement_m")
-    why = r.failed.get("p003_locomotion", "").split(": error: ")[-1][:160]
+    why = r.failed.get("p003_locomotion", "").split(": error: ")[-1].replace(os.path.dirname(HERE) + os.sep, "")[:160]
     out.append(row("003", "Fig. 27", "distance in 36 s", "mm", 100.0, None if d3 is None else 1000 * d3,
                    "experiments/drafts/paper003_locomotion.yaml", "003_distance",
                    note="no runnable scenario yet (" + why + ")"))
@@ -336,18 +340,27 @@ def rows(r, test_bin):
                 out.append(row("004", f"simulation one, {case.replace('case', 'case ')}",
                                "normal slip distance per link", "m", "curve only", r.metric(n, "normal_slip_distance_m"),
                                rd, "004_slip"))
-    d = r.metric("p004_torque_wave", "forward_distance_m")
-    out.append(row("004", "simulation two", "torque wave: forward distance", "m", "creeps forward", d,
-                   "no joint limits", "004_creep"))
-    if d is not None:
-        traj = r.trajectory("p004_torque_wave")
+    for name, reading in (("p004_torque_wave", "no joint limits"), ("p004_torque_wave_limit", "joint limit 60 deg")):
+        d = r.metric(name, "forward_distance_m")
+        out.append(row("004", "simulation two", "torque wave: forward distance in 10 s", "m", "creeps forward", d,
+                       reading, "004_creep"))
+        if d is None:
+            continue
+        traj = r.trajectory(name)
         cols = [c for c in traj[0] if c.startswith("phi_") and c.endswith("_rad") and not c.startswith("phi_ref")]
         turn = max(abs(float(x[c])) for x in traj for c in cols) * 180 / 3.141592653589793
+        heading = max(abs(float(x["base_heading_rad"])) for x in traj) if "base_heading_rad" in traj[0] else None
         creeps = d > 0 and turn < 180
         out.append({"paper": "004", "figure_or_table": "simulation two", "quantity": "torque wave: largest joint angle",
-                    "unit": "deg", "paper_value": "creeping (bounded joints)", "snakesim_value": f"{turn:.4g}",
-                    "reading": "no joint limits", "tolerance": "below 180 deg",
+                    "unit": "deg", "paper_value": "creeping (joints bounded)", "snakesim_value": f"{turn:.4g}",
+                    "reading": reading, "tolerance": "below 180 deg and forward distance > 0",
                     "status": "trend_reproduced" if creeps else "differs"})
+        if heading is not None:
+            out.append(row("004", "simulation two", "torque wave: largest heading of link 1", "rad", "curve only",
+                           heading, reading, "004_slip"))
+        if "joint_limit_energy_J" in traj[0]:
+            out.append(row("004", "simulation two", "torque wave: energy the joint stops took", "J", "no stops in the paper",
+                           float(traj[-1]["joint_limit_energy_J"]), reading, "004_slip"))
     return out
 
 

@@ -38,6 +38,30 @@ if [ "${#missing[@]}" -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# Versions: fail loudly, with the reason, when a tool is too old (a machine may
+# carry an older tool from another source; apt does not replace it).
+too_old=()
+version_ge() {  # version_ge HAVE NEED: true when HAVE >= NEED (dotted numbers)
+  [ "$(printf '%s\n%s\n' "$2" "$1" | sort -V | head -n1)" = "$2" ]
+}
+cmake_v="$(cmake --version 2>/dev/null | sed -n 's/^cmake version \([0-9.]*\).*/\1/p')"
+version_ge "${cmake_v:-0}" 3.25 ||
+  too_old+=("cmake ${cmake_v:-?} at $(command -v cmake) is older than 3.25 (CMakeLists.txt: cmake_minimum_required; Debian 12 has 3.25.1)")
+gxx_v="$(g++ -dumpfullversion 2>/dev/null || g++ -dumpversion 2>/dev/null || true)"
+version_ge "${gxx_v:-0}" 12 ||
+  too_old+=("g++ ${gxx_v:-?} at $(command -v g++) is older than 12 (C++20; Debian 12 has g++ 12.2)")
+# The Node.js minimum is report/package.json's engines field (playwright-core and esbuild accept it).
+node_min="$(sed -n 's/.*"node": *">= *\([0-9][0-9]*\).*/\1/p' "$here/report/package.json" 2>/dev/null | head -n1)"
+node_v="$(node --version 2>/dev/null | sed 's/^v//')"
+if [ -n "$node_min" ] && ! version_ge "${node_v:-0}" "$node_min"; then
+  too_old+=("Node.js ${node_v:-?} at $(command -v node) is older than ${node_min} (report/package.json engines; Debian 12 has 18.x)")
+fi
+if [ "${#too_old[@]}" -gt 0 ]; then
+  for m in "${too_old[@]}"; do echo "setup: error: $m" >&2; done
+  echo "setup: error: install a newer version first (or put one first on PATH) and run again" >&2
+  exit 1
+fi
+
 # Front-end dependencies of the report, from the npm registry (lock file pinned).
 if [ -f "$here/report/package.json" ]; then
   stamp="$here/report/node_modules/.snakesim-stamp"

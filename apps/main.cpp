@@ -16,8 +16,10 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "snakesim/io/output_folder.hpp"
 #include "snakesim/io/scenario.hpp"
 #include "snakesim/io/writers.hpp"
+#include "snakesim/sim/run_size.hpp"
 #include "snakesim/studies/sweep.hpp"
 
 #if __has_include("snakesim/io/report.hpp")
@@ -42,6 +44,43 @@ std::vector<Override> parseOverrides(const std::vector<std::string>& texts) {
   std::vector<Override> ovs;
   for (const auto& t : texts) ovs.push_back(parseOverride(t));
   return ovs;
+}
+
+// Where KEY (a.b.c) was given, for a message: "--set" when an override set
+// it (or a section above it), else the scenario file and the key's line there
+// (0 when the key is absent: its default applies).
+InputError keyError(const Scenario& sc, const std::vector<Override>& ovs, const std::string& key,
+                    const std::string& what) {
+  for (auto it = ovs.rbegin(); it != ovs.rend(); ++it)
+    if (it->key == key || key.rfind(it->key + ".", 0) == 0) return InputError(it->source, 0, key, what);
+  int line = 0;
+  try {
+    YAML::Node n = YAML::LoadFile(sc.file);
+    size_t start = 0;
+    while (n && n.IsMap()) {
+      const size_t dot = key.find('.', start);
+      const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+      for (auto kv = n.begin(); kv != n.end(); ++kv)
+        if (kv->first.IsScalar() && kv->first.Scalar() == part) {
+          line = kv->first.Mark().line + 1;
+          n.reset(kv->second);
+          break;
+        }
+      if (dot == std::string::npos || line == 0) break;
+      start = dot + 1;
+      if (!n.IsMap()) line = 0;
+    }
+  } catch (const std::exception&) {
+    line = 0;  // the loader read it already; a second read that fails only loses the line
+  }
+  return InputError(sc.file, line, key, what);
+}
+
+// The run's size (steps, trajectory rows, memory) within bounds, before
+// anything is allocated: InputError naming the key to change.
+void checkSize(const Scenario& sc, const System& system, const std::vector<Override>& ovs) {
+  if (const auto problem = checkRunSize(sc.run, sc.integrator, trajectoryColumns(system).size()))
+    throw keyError(sc, ovs, problem->key, problem->what);
 }
 
 // DIR/report.html, when the report writer is built in.
@@ -76,11 +115,21 @@ void printRunSummary(const Scenario& sc, const RunResult& rr, const std::string&
              (std::filesystem::path(dir) / "summary.json").string());
 }
 
-int cmdRun(const std::string& file, const std::vector<std::string>& sets, std::string out, bool with_report) {
-  // everything is checked before anything runs
-  const Scenario sc = loadScenario(file, parseOverrides(sets));
+int cmdRun(const std::string& file, const std::vector<std::string>& sets, std::string out, bool out_given,
+           bool with_report) {
+  // everything is checked before anything runs: the scenario, the run's size,
+  // the output folder (created and probed for writing)
+  if (out_given && out.empty())
+    throw InputError("--out", 0, "", "an empty folder name (leave --out out for out/<scenario name>)");
+  const auto ovs = parseOverrides(sets);
+  const Scenario sc = loadScenario(file, ovs);
   if (out.empty()) out = (std::filesystem::path("out") / sc.name).string();
   const auto system = buildSystem(sc);
+  checkSize(sc, *system, ovs);
+  prepareOutputFolder(out, "--out");
+  // a report of an earlier run in this folder would no longer match its files
+  std::error_code ec;
+  std::filesystem::remove(std::filesystem::path(out) / "report.html", ec);
   Data data = initialData(sc, *system);
   std::function<void(double)> progress;
   if (stderrIsTerminal())
@@ -104,9 +153,11 @@ int cmdRun(const std::string& file, const std::vector<std::string>& sets, std::s
 }
 
 int cmdValidate(const std::string& file, const std::vector<std::string>& sets) {
-  const Scenario sc = loadScenario(file, parseOverrides(sets));
+  const auto ovs = parseOverrides(sets);
+  const Scenario sc = loadScenario(file, ovs);
   // building the system checks the model as well; nothing runs
-  buildSystem(sc);
+  const auto system = buildSystem(sc);
+  checkSize(sc, *system, ovs);
   fmt::print("ok: {}\n", describeScenario(sc));
   return kExitOk;
 }
@@ -168,7 +219,19 @@ int main(int argc, char** argv) {
       ->required();
   add_sets(sweep);
   sweep->add_option("--out", out, "output folder: results.csv, sweep.json")->required();
-  sweep->add_option("--jobs", jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  sweep->add_option("--jobs", jobs, "threads (default: all cores)")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            // a short message instead of CLI11's range up to the largest double
+            try {
+              size_t used = 0;
+              const long n = std::stol(v, &used);
+              if (used == v.size() && n >= 0) return std::string();
+            } catch (const std::exception&) {
+            }
+            return "'" + v + "' is not a number of threads (0 = all cores, or 1, 2, ...)";
+          },
+          "N>=0"));
   sweep->add_flag("--keep-cases", keep_cases, "keep each case's files under DIR/cases/case_NNNN/");
   sweep->add_flag("--report", with_report, "also write DIR/report.html");
 
@@ -184,12 +247,17 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
-    fmt::print(stderr, "snakesim: error: {}\nRun 'snakesim --help' for usage.\n", e.what());
+    // one line: CLI11's text (its own line breaks folded) and where usage is
+    std::string what = e.what();
+    for (char& c : what)
+      if (c == '\n' || c == '\r') c = ' ';
+    while (!what.empty() && what.back() == ' ') what.pop_back();
+    fmt::print(stderr, "snakesim: error: {} (see snakesim --help)\n", what);
     return kExitBadInput;
   }
 
   try {
-    if (run->parsed()) return cmdRun(file, sets, out, with_report);
+    if (run->parsed()) return cmdRun(file, sets, out, run->get_option("--out")->count() > 0, with_report);
     if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report);
     if (validate->parsed()) return cmdValidate(file, sets);
     if (report_cmd->parsed()) {
@@ -199,7 +267,14 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     fmt::print(stderr, "snakesim: error: {}\n", e.what());
     return kExitBadInput;
-  } catch (const std::exception& e) {
+  }
+#if SNAKESIM_HAS_REPORT
+  catch (const TruncatedFile& e) {
+    fmt::print(stderr, "snakesim: error: {}\n", e.what());
+    return kExitBadInput;
+  }
+#endif
+  catch (const std::exception& e) {
     fmt::print(stderr, "snakesim: error: {}\n", e.what());
     return kExitError;
   }

@@ -12,6 +12,8 @@ void crba(const Model& model, Data& data) {
     const int p = model.parent[i];
     if (p >= 0) data.Ic[p] += transformInertiaToParent(data.X_parent[i], data.Ic[i]);
   }
+  // sized here, on first use, not in Data (the step path needs no (nv, nv) matrix)
+  if (data.M.rows() != model.nv || data.M.cols() != model.nv) data.M.resize(model.nv, model.nv);
   data.M.setZero();
   for (int i = 0; i < nb; ++i) {
     // F = Ic_i S_i; M_ii = S_i^T F; then walk F up to every ancestor j

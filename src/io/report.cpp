@@ -232,6 +232,8 @@ class FileLines {
         const size_t end = nl != std::string::npos ? nl : buf_.size();
         if (pos_ >= buf_.size()) return false;
         line = std::string_view(buf_).substr(pos_, end - pos_);
+        terminated_ = nl != std::string::npos;
+        ++line_no_;
         pos_ = end + 1;
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         if (!line.empty()) return true;
@@ -252,6 +254,16 @@ class FileLines {
  private:
   static constexpr size_t kBlock = 8u << 20;
   std::ifstream in_;
+  bool terminated_ = true;
+  size_t line_no_ = 0;
+
+ public:
+  /// Whether the line last returned ended with a newline (a cut file's last line does not).
+  bool terminated() const { return terminated_; }
+  /// 1-based number in the file of the line last returned (empty lines count).
+  size_t lineNumber() const { return line_no_; }
+
+ private:
   std::string buf_;
   size_t pos_ = 0;
   bool eof_ = false;
@@ -399,8 +411,10 @@ std::vector<int> indexedColumns(const std::vector<std::string>& names, const std
 
 /// The JSON text of the "trajectory" entry of a run page, from trajectory.csv
 /// (read twice, in blocks: once to count rows, once to digest them).
-std::string trajectoryJson(const fs::path& csv_path) {
-  // First pass: header, number of rows, first and last row.
+std::string trajectoryJson(const fs::path& csv_path, long expected_rows) {
+  // First pass: header, number of rows, first and last row; a file that was
+  // cut short (a row with too few fields, no newline at the end, fewer rows
+  // than summary.json counts) is refused: TruncatedFile.
   std::vector<std::string> names;
   size_t rows = 0;
   std::string first_line, last_line;
@@ -409,11 +423,27 @@ std::string trajectoryJson(const fs::path& csv_path) {
     std::string_view line;
     if (!lines.next(line)) throw std::runtime_error("report: " + csv_path.string() + ": empty file (no header)");
     names = splitHeader(line);
+    size_t last_no = lines.lineNumber();
+    bool terminated = lines.terminated();
     while (lines.next(line)) {
+      const size_t fields = static_cast<size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+      if (fields != names.size())
+        throw TruncatedFile(csv_path.string(), static_cast<int>(lines.lineNumber()),
+                            std::to_string(fields) + " fields where the header has " + std::to_string(names.size()) +
+                                " (the file is cut short or damaged)");
       if (rows == 0) first_line = line;
       ++rows;
       last_line.assign(line);
+      last_no = lines.lineNumber();
+      terminated = lines.terminated();
     }
+    if (!terminated)
+      throw TruncatedFile(csv_path.string(), static_cast<int>(last_no),
+                          "the last line has no newline (the file is cut short)");
+    if (expected_rows >= 0 && rows != static_cast<size_t>(expected_rows))
+      throw TruncatedFile(csv_path.string(), static_cast<int>(last_no),
+                          std::to_string(rows) + " rows where summary.json has trajectory_rows " +
+                              std::to_string(expected_rows) + " (the file is cut short or from another run)");
   }
   const int c_time = findColumn(names, "time_s");
   if (c_time < 0) throw std::runtime_error("report: " + csv_path.string() + ": no time_s column");
@@ -615,8 +645,12 @@ void writeRunReport(const std::string& dir) {
   if (!fs::exists(csv_path)) {
     notes.push_back("trajectory.csv not found: no animation or plots.");
   } else {
+    const auto it = summary.find("trajectory_rows");
+    const long expected_rows = it != summary.end() && it->is_number_integer() ? it->get<long>() : -1;
     try {
-      trajectory = trajectoryJson(csv_path);
+      trajectory = trajectoryJson(csv_path, expected_rows);
+    } catch (const TruncatedFile&) {
+      throw;  // refused: exit 2 (bad input), not a page without plots
     } catch (const std::exception& e) {
       notes.push_back(std::string("trajectory.csv could not be read (") + e.what() + "): no animation or plots.");
     }

@@ -194,6 +194,24 @@ ojson summaryJson(const Scenario& scenario, const System& system, const RunResul
   j["failure"] = result.failure;
   j["failure_time_s"] = result.completed ? ojson(nullptr) : jnum(result.failure_time);
   j["metrics"] = metricsJson(result.metrics);
+  // a metric that is not finite is null in "metrics"; here is why
+  ojson why = ojson::object();
+  for (const auto& [name, v] : numericMetrics(result.metrics)) {
+    if (name == "average_power_cycles_W" && !result.metrics.average_power_cycles_W) {
+      why[name] = "no whole gait cycle in the run";
+      continue;
+    }
+    if (std::isfinite(v)) continue;
+    std::string reason = fmt::format("not finite ({}) over the run to t = {} s", formatNumber(v),
+                                     formatNumber(result.metrics.duration_s));
+    if (!result.completed) reason += ", the last finite state before the run diverged";
+    why[name] = reason;
+  }
+  for (const auto& [name, v] : {std::pair{"com_start_m", result.metrics.com_start_m},
+                                std::pair{"com_end_m", result.metrics.com_end_m},
+                                std::pair{"forward_direction", result.metrics.forward_direction}})
+    if (!v.allFinite()) why[name] = "not finite (an entry is null)";
+  if (!why.empty()) j["metrics_null"] = why;
   // the model as built: what a plot needs to draw the links
   ojson lengths = ojson::array(), masses = ojson::array(), inertias = ojson::array(), coms = ojson::array();
   double link_mass = 0.0;

@@ -14,7 +14,7 @@ Data::Data(const Model& model) {
   X_world.assign(nb, Transform2{});
   V.assign(nb, Vec3::Zero());
   qacc = Eigen::VectorXd::Zero(nv);
-  M = Eigen::MatrixXd::Zero(nv, nv);
+  // M stays empty: crba() sizes it (memory linear in nv on the step path)
   c.assign(nb, Vec3::Zero());
   a.assign(nb, Vec3::Zero());
   IA.assign(nb, Mat3::Zero());

@@ -1,11 +1,14 @@
 #include "snakesim/sim/simulate.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "snakesim/dynamics/kinematics.hpp"
+#include "snakesim/sim/run_size.hpp"
 
 namespace snakesim {
 
@@ -37,6 +40,9 @@ std::vector<std::string> trajectoryColumns(const System& system) {
 }
 
 namespace {
+
+// Rows reserved up front at most (more are appended as needed).
+constexpr double kReserveRowsMax = 1.0e6;
 
 // One trajectory row at data's current state (outputs of forward() valid).
 void appendRow(const System& system, const Data& data, const Vec2& forward, std::vector<double>& out) {
@@ -98,14 +104,21 @@ RunResult simulate(const System& system, Data& data, const IntegratorParams& int
   MetricsAccumulator metrics(system, data, options.forward);
   result.trajectory.columns = trajectoryColumns(system);
   const double out_dt = options.output_rate > 0.0 ? 1.0 / options.output_rate : 0.0;
-  const size_t expected_rows =
-      out_dt > 0.0 ? static_cast<size_t>(options.duration / out_dt) + 2
-                   : static_cast<size_t>(options.duration / integrator_params.dt) + 2;
-  result.trajectory.values.reserve(expected_rows * result.trajectory.columns.size());
+  // sizes in floating point, bounded before anything is allocated (sim/run_size.hpp)
+  const size_t ncol = result.trajectory.columns.size();
+  if (const auto problem = checkRunSize(options, integrator_params, ncol))
+    throw std::invalid_argument(fmt::format("{}: {}", problem->key, problem->what));
+  const RunSize size = estimateRunSize(options, integrator_params, ncol);
+  // an adaptive method at output.rate 0 writes a row per accepted step: reserve a guess, grow if needed
+  result.trajectory.values.reserve(static_cast<size_t>(std::min(size.rows, kReserveRowsMax)) * ncol);
   // forward direction used in the velocity column: the metrics' one
   const Vec2 fwd = metrics.finish(data).forward_direction;
   appendRow(system, data, fwd, result.trajectory.values);
   std::string bad = firstBadQuantity(system, data);
+  // the last finite state (time, q, v, act), restored on divergence so that
+  // the trajectory ends on it and the metrics are taken there (preallocated)
+  double t_good = data.time;
+  Eigen::VectorXd q_good = data.q, v_good = data.v, act_good = data.act;
   long k_out = 1;
   double next_progress = 0.01;
   // a time within this of a target counts as reached (round-off of sums of steps)
@@ -127,6 +140,10 @@ RunResult simulate(const System& system, Data& data, const IntegratorParams& int
     else if (out_dt > 0.0 && std::abs(data.time - (t0 + k_out * out_dt)) <= eps) data.time = t0 + k_out * out_dt;
     bad = firstBadQuantity(system, data);
     if (!bad.empty()) break;
+    t_good = data.time;
+    q_good = data.q;
+    v_good = data.v;
+    act_good = data.act;
     metrics.update(data);
     const bool at_end = data.time >= t_end - eps;
     if (out_dt == 0.0 || data.time >= t0 + k_out * out_dt - eps || at_end) {
@@ -142,6 +159,22 @@ RunResult simulate(const System& system, Data& data, const IntegratorParams& int
     result.completed = false;
     result.failure_time = data.time;
     result.failure = fmt::format("run diverged at t = {:.6g} s: {}", data.time, bad);
+    // back to the last finite state: its row ends the trajectory (unless it is
+    // already the last row) and the metrics below are taken there
+    data.time = t_good;
+    data.q = q_good;
+    data.v = v_good;
+    data.act = act_good;
+    // (the stage outputs, e.g. qacc, still hold the failed step's: recomputed)
+    bool outputs_ok = true;
+    try {
+      system.forward(data);
+    } catch (const std::exception&) {
+      outputs_ok = false;  // outputs of the last state cannot be evaluated: the rows so far stand
+    }
+    const std::vector<double>& vals = result.trajectory.values;
+    const bool last_row_is_it = !vals.empty() && vals[vals.size() - ncol] == t_good;
+    if (outputs_ok && !last_row_is_it) appendRow(system, data, fwd, result.trajectory.values);
   } else {
     result.completed = true;
   }

@@ -7,7 +7,7 @@
 
 #include "snakesim/actuators/series_elastic.hpp"
 #include "snakesim/dynamics/aba.hpp"
-#include "snakesim/dynamics/crba.hpp"
+#include "snakesim/dynamics/momentum.hpp"
 #include "snakesim/dynamics/kinematics.hpp"
 
 namespace snakesim {
@@ -211,11 +211,7 @@ void System::setInitialState(Data& data, double t, const Vec3& base_pose, bool j
   if (base_from_momentum) {
     // zero generalised momentum of the base dofs (= zero linear and angular
     // momentum): M_bb v_b = -M_b,rest v_rest
-    forwardKinematics(m, data);
-    crba(m, data);
-    const int nr = m.nv - 3;
-    const Eigen::Vector3d rhs = -data.M.block(0, 3, 3, nr) * data.v.tail(nr);
-    data.v.head<3>() = data.M.topLeftCorner<3, 3>().ldlt().solve(rhs);
+    data.v.head<3>() = baseVelocityForZeroMomentum(m, data);  // O(N): dynamics/momentum.hpp
   }
 }
 

@@ -16,9 +16,26 @@
 /// "cases": [{"case", "report"}], "notes"}. Each series is a string
 /// "f32:<base64>" of little-endian float32 values ("f64:" for times; NaN for
 /// missing), e.g. numpy.frombuffer(base64.b64decode(s[4:]), "<f4").
+#include <stdexcept>
 #include <string>
 
 namespace snakesim {
+
+/// A run's trajectory.csv that was cut short or damaged (a row with another
+/// number of fields than the header, no newline at the end, or fewer rows
+/// than summary.json's trajectory_rows): what() is "FILE:LINE: what". The
+/// report is not written; the command line exits 2 (bad input).
+class TruncatedFile : public std::runtime_error {
+ public:
+  TruncatedFile(const std::string& file, int line, const std::string& what)
+      : std::runtime_error(file + ":" + std::to_string(line) + ": " + what), file_(file), line_(line) {}
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+
+ private:
+  std::string file_;
+  int line_;
+};
 
 /// Writes DIR/report.html for a run directory (DIR/summary.json, and
 /// DIR/trajectory.csv when present). Columns are looked up by name, so extra
@@ -27,7 +44,8 @@ namespace snakesim {
 /// rows (so peaks survive), the animation keeps evenly spaced frames; the
 /// total stays a few MB however long the run. A summary with
 /// "completed": false gives a report that says so at the top.
-/// Throws std::runtime_error naming the file when a file is missing or bad.
+/// Throws std::runtime_error naming the file when a file is missing or bad,
+/// TruncatedFile when trajectory.csv is cut short.
 void writeRunReport(const std::string& dir);
 
 /// Writes DIR/report.html for a sweep directory (DIR/results.csv and

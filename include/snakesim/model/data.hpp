@@ -38,7 +38,9 @@ struct Data {
   std::vector<Vec3> V;               ///< (nbody) body twist in body coordinates
   Eigen::VectorXd qacc;              ///< (nv) accelerations
   Eigen::VectorXd act_dot;           ///< (na)
-  Eigen::MatrixXd M;                 ///< (nv, nv) mass matrix, from crba()
+  /// (nv, nv) mass matrix, sized and written by crba() only: empty (no O(nv^2)
+  /// memory) unless an algorithm that needs it is asked for.
+  Eigen::MatrixXd M;
 
   // ---- workspace -----------------------------------------------------------
   std::vector<Vec3> c;               ///< velocity-product accelerations

@@ -11,6 +11,13 @@ endif()
 
 option(SNAKESIM_BUILD_TESTS "Build the test suite" ON)
 option(SNAKESIM_BUILD_BENCH "Build the benchmarks" ON)
+# Sanitizers for every target, e.g. -DSNAKESIM_SANITIZE=address,undefined
+# (scripts/sanitize.sh builds build-asan so and runs the test suite).
+set(SNAKESIM_SANITIZE "" CACHE STRING "comma-separated -fsanitize= list for every target (empty: none)")
+if(SNAKESIM_SANITIZE)
+  add_compile_options(-fsanitize=${SNAKESIM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SNAKESIM_SANITIZE})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -3,7 +3,8 @@
 # build-asan (-DSNAKESIM_SANITIZE=address,undefined, RelWithDebInfo, no
 # benchmarks) and runs every ctest entry except the browser tests (label
 # report: Chromium under an ASan-built snakesim is slow and adds nothing the
-# C++ tests do not cover). Any report (a leak included) fails the test it
+# C++ tests do not cover) and the fuzz run (label fuzz: its own ASan build,
+# scripts/fuzz.sh). Any report (a leak included) fails the test it
 # came from. Extra arguments go to ctest (e.g. -R scenario).
 # Not run by .ci/run (its time budget); run it by hand or in a nightly job.
 set -euo pipefail
@@ -19,6 +20,6 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_retu
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 start=$(date +%s)
 status=0
-(cd "$build" && ctest --output-on-failure -j"$(nproc)" -LE report --timeout 1800 "$@") || status=$?
+(cd "$build" && ctest --output-on-failure -j"$(nproc)" -LE "report|fuzz" --timeout 1800 "$@") || status=$?
 echo "sanitize: ctest under address,undefined took $(( $(date +%s) - start )) s (exit $status)"
 exit "$status"

@@ -4,6 +4,7 @@
 // allocated, naming the key; divergence keeps the last finite state; an old
 // report.html does not survive a new run; `report` refuses a truncated
 // trajectory.csv; CLI11 usage errors are one short line.
+#include <sys/resource.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -30,6 +31,9 @@ constexpr int kExitIncomplete = 3;
 constexpr double kRefusedWithinS = 2.0;
 // A one-line message stays short (no 300-digit bounds).
 constexpr size_t kShortMessageMax = 200;
+// The documented maximum robot.links (100000) runs within this much memory
+// (measured 187 MB for 10 steps; the dense mass matrix alone was 80 GB).
+constexpr long kMaxLinksPeakKb = 1024 * 1024;
 
 fs::path scratch() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -199,6 +203,20 @@ TEST(PreflightSize, StepsRowsAndMemoryAreBoundedNamingTheKey) {
   const CliResult r = runCli(dir, "run s.yaml --set output.rate=1e12 --out o");
   expectOneLine(r, "--set: output.rate: ", "--set output.rate");
   EXPECT_FALSE(fs::exists(dir / "o"));
+}
+
+TEST(PreflightSize, TheDocumentedMaximumLinkCountRuns) {
+  const fs::path dir = scratch();
+  const std::string demo = std::string(SNAKESIM_SOURCE_DIR) + "/experiments/demo_serpentine_002.yaml";
+  const CliResult r = runCli(dir, "run " + quote(demo) +
+                                      " --set robot.links=100000 --set run.duration=2e-4 --set output.rate=0 --out big");
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  rusage usage{};
+  ASSERT_EQ(::getrusage(RUSAGE_CHILDREN, &usage), 0);
+  EXPECT_LT(usage.ru_maxrss, kMaxLinksPeakKb) << "peak memory of the largest child, kB";
+  const auto j = nlohmann::json::parse(slurp(dir / "big" / "summary.json"));
+  EXPECT_EQ(j["model"]["links"], 100000);
+  EXPECT_EQ(j["trajectory_rows"], 3);
 }
 
 // ---- divergence ---------------------------------------------------------------------

@@ -172,6 +172,7 @@ export class Plot {
     for (const s of this.series) {
       for (let i = 0; i < s.x.length; i++) {
         const v = s.x[i];
+        if (!Number.isFinite(v)) continue;  // past float32 (a diverged run): not drawn
         if (v < lo) lo = v;
         if (v > hi) hi = v;
       }
@@ -200,6 +201,7 @@ export class Plot {
       }
       for (let i = i0; i <= i1; i++) {
         const v = ys[i];
+        if (!Number.isFinite(v)) continue;  // past float32 (a diverged run): not drawn
         if (v < lo) lo = v;
         if (v > hi) hi = v;
       }
@@ -607,8 +609,14 @@ export class Plot {
       } else if (this.kind === 'xy') {
         for (const s of this.series) {
           if (!s.visible || !s.t) continue;
-          const i = nearestIndex(s.t, this.cursorT);
-          if (i < 0) continue;
+          // the nearest point that can be drawn (a diverged run ends on values past float32)
+          let i = nearestIndex(s.t, this.cursorT);
+          const drawable = (k) => Number.isFinite(s.x[k]) && Number.isFinite(s.y[k]);
+          for (let d = 1; i >= 0 && !drawable(i) && d < s.t.length; d++) {
+            if (i - d >= 0 && drawable(i - d)) i -= d;
+            else if (i + d < s.t.length && drawable(i + d)) i += d;
+          }
+          if (i < 0 || !drawable(i)) continue;
           g.circle(this.xToPx(L, s.x[i]), this.yToPx(L, s.y[i]), 5, {fill: '#d62728', stroke: '#fff', width: 1.5});
         }
       }

@@ -204,7 +204,13 @@ export async function checkRunReport(context, dir, c, opts) {
             // the dot at the CoM position of time t
             const s = p.series[0];
             let k = 0;
-            for (let i = 0; i < s.t.length; i++) if (Math.abs(s.t[i] - t) < Math.abs(s.t[k] - t)) k = i;
+            // the nearest point that can be drawn, as the page picks it (a diverged run
+            // ends on values past float32 range)
+            const drawable = (i) => Number.isFinite(s.x[i]) && Number.isFinite(s.y[i]);
+            while (k < s.t.length && !drawable(k)) k++;
+            for (let i = 0; i < s.t.length; i++) {
+              if (drawable(i) && Math.abs(s.t[i] - t) < Math.abs(s.t[k] - t)) k = i;
+            }
             x = p.xToPx(L, s.x[k]);
             y0 = p.yToPx(L, s.y[k]) - 3;
             h = 6;

@@ -126,11 +126,11 @@ int cmdRun(const std::string& file, const std::vector<std::string>& sets, std::s
   if (out.empty()) out = (std::filesystem::path("out") / sc.name).string();
   const auto system = buildSystem(sc);
   checkSize(sc, *system, ovs);
+  Data data = initialData(sc, *system);
   prepareOutputFolder(out, "--out");
   // a report of an earlier run in this folder would no longer match its files
   std::error_code ec;
   std::filesystem::remove(std::filesystem::path(out) / "report.html", ec);
-  Data data = initialData(sc, *system);
   std::function<void(double)> progress;
   if (stderrIsTerminal())
     progress = [](double f) {

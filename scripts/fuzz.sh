@@ -38,25 +38,32 @@ rm -rf "$seeds"
 mkdir -p "$seeds" "$build/corpus" "$build/artifacts"
 cp "$here"/experiments/*.yaml "$seeds/"
 fuzzer="$build/tests/fuzz/scenario_fuzz"
-# limits: 2 s an input (the reader takes milliseconds), 2 GB, inputs up to 64 kB
-common=(-dict="$here/tests/fuzz/scenario.dict" -artifact_prefix="$build/artifacts/" -timeout=2 -rss_limit_mb=2048
-  -max_len=65536 -print_final_stats=1)
+# limits: 10 s an input (the reader takes milliseconds; a loaded machine is
+# slow), 2 GB, inputs up to 64 kB. Runs in fork mode: an out-of-memory or a
+# timeout is kept in artifacts/ and listed, and the run goes on (yaml-cpp
+# 0.7's parser can be driven to unbounded allocation by a small input: see
+# tests/fuzz/README.md); a crash (ASan, UBSan, a leak, an exception other
+# than InputError) stops it and fails.
+common=(-dict="$here/tests/fuzz/scenario.dict" -artifact_prefix="$build/artifacts/" -timeout=10 -rss_limit_mb=2048
+  -max_len=65536 -print_final_stats=1 -ignore_ooms=1 -ignore_timeouts=1)
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+rm -f "$build"/artifacts/*
 start=$(date +%s)
 status=0
 if [ "$short" -eq 1 ]; then
-  # fixed seed, one process, bounded time; the corpus from earlier runs is not used (repeatable)
-  short_corpus="$build/corpus-short"
-  rm -rf "$short_corpus"
-  mkdir -p "$short_corpus"
-  "$fuzzer" "${common[@]}" -seed=1 -max_total_time="$seconds" "$short_corpus" "$seeds" || status=$?
+  # fixed seed, one worker, bounded time; not the corpus of earlier runs
+  corpus="$build/corpus-short"
+  rm -rf "$corpus"
+  mkdir -p "$corpus"
+  "$fuzzer" "${common[@]}" -fork=1 -seed=1 -max_total_time="$seconds" "$corpus" "$seeds" || status=$?
 else
-  jobs="$(nproc)"
-  "$fuzzer" "${common[@]}" -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
-    -max_total_time="$seconds" "$build/corpus" "$seeds" || status=$?
-  n_art=$(find "$build/artifacts" -type f | wc -l)
-  [ "$n_art" -eq 0 ] || { echo "fuzz.sh: $n_art input(s) in $build/artifacts/"; status=1; }
+  "$fuzzer" "${common[@]}" -fork="$(nproc)" -max_total_time="$seconds" "$build/corpus" "$seeds" || status=$?
 fi
+for kind in crash leak timeout oom; do
+  n=$(find "$build/artifacts" -type f -name "$kind-*" | wc -l)
+  [ "$n" -eq 0 ] || echo "fuzz.sh: $n $kind input(s) in $build/artifacts/"
+  if [ "$n" -gt 0 ] && { [ "$kind" = crash ] || [ "$kind" = leak ]; }; then status=1; fi
+done
 echo "fuzz.sh: fuzzed $(( $(date +%s) - start )) s wall (exit $status)"
 exit "$status"

@@ -14,6 +14,25 @@ include(CMakePackageConfigHelpers)
 
 option(SNAKESIM_BUILD_TESTS "Build the test suite" ON)
 option(SNAKESIM_BUILD_BENCH "Build the benchmarks" ON)
+# Sanitizers for every target, e.g. -DSNAKESIM_SANITIZE=address,undefined
+# (scripts/sanitize.sh builds build-asan so and runs the test suite).
+set(SNAKESIM_SANITIZE "" CACHE STRING "comma-separated -fsanitize= list for every target (empty: none)")
+# libFuzzer build (clang only): the library instrumented for coverage with
+# ASan/UBSan, and the fuzz targets in tests/fuzz/; nothing else (scripts/fuzz.sh).
+option(SNAKESIM_FUZZ "Build only the library and the libFuzzer targets (clang)" OFF)
+if(SNAKESIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SNAKESIM_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(SNAKESIM_BUILD_TESTS OFF)
+  set(SNAKESIM_BUILD_BENCH OFF)
+  set(SNAKESIM_SANITIZE "address,undefined")
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(SNAKESIM_SANITIZE)
+  add_compile_options(-fsanitize=${SNAKESIM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SNAKESIM_SANITIZE})
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -142,4 +161,7 @@ endif()
 if(SNAKESIM_WITH_PYTHON AND Python3_FOUND AND pybind11_FOUND)
   message(STATUS "snakesim: Python module with ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
   add_subdirectory(python)
+endif()
+if(SNAKESIM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

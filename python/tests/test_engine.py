@@ -25,6 +25,10 @@ def test_model_and_data_shapes(system):
         arr = getattr(data, name)
         assert arr.dtype == np.float64 and arr.shape == (nv,), name
     assert data.act.shape == (model.na,) and data.act_dot.shape == (model.na,)
+    # the dense mass matrix is sized by crba() on first use (memory linear in N)
+    assert data.M.shape == (0, 0)
+    snakesim.forward_kinematics(model, data)
+    snakesim.crba(model, data)
     assert data.M.shape == (nv, nv) and data.M.dtype == np.float64
     assert model.mass.shape == (model.nbody,) and model.link_length.shape == (16,)
     assert model.total_mass == pytest.approx(1.6)

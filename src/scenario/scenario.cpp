@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "snakesim/actuators/pneumatic_muscle.hpp"
 #include "text.hpp"
@@ -404,19 +405,64 @@ class Reader final : public Archive {
   std::vector<std::string> known_;
 };
 
+// ---- documents -----------------------------------------------------------------
+
+// Counts the documents' starts (at most 3) without building them: yaml-cpp's
+// LoadAll loops for ever on some inputs (a line starting with ',', yaml-cpp
+// issue 1040, fixed after Debian 12's 0.7.0), so it is never called.
+class DocumentCounter final : public YAML::EventHandler {
+ public:
+  // a document's line is that of its first node (the '---' may stand alone)
+  void OnDocumentStart(const YAML::Mark& m) override {
+    starts.push_back(m.is_null() ? 0 : m.line + 1);
+    pending = true;
+  }
+  void OnDocumentEnd() override { pending = false; }
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { node(m); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+  std::vector<int> starts;  ///< 1-based line of each document found
+ private:
+  void node(const YAML::Mark& m) {
+    if (pending && !m.is_null()) starts.back() = m.line + 1;
+    pending = false;
+  }
+  bool pending = false;
+};
+
+// The first document of text, and the line of a second one (0 when there is none).
+std::pair<YAML::Node, int> firstDocument(const std::string& text) {
+  YAML::Node first = YAML::Load(text);
+  std::stringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  for (int k = 0; k < 3 && parser.HandleNextDocument(counter); ++k) {
+  }
+  const int second = counter.starts.size() > 1 ? std::max(1, counter.starts[1]) : 0;
+  return {first, second};
+}
+
 // ---- --set overrides ---------------------------------------------------------
 
 YAML::Node loadValue(const Override& ov) {
-  std::vector<YAML::Node> docs;
+  std::pair<YAML::Node, int> doc;
   try {
-    docs = YAML::LoadAll(ov.value);
+    doc = firstDocument(ov.value);
   } catch (const YAML::Exception& e) {
     throw InputError(ov.source, 0, ov.key,
                      fmt::format("cannot read the value '{}' as YAML: {}", printable(ov.value), e.msg));
   }
-  if (docs.size() > 1)
+  if (doc.second > 0)
     throw InputError(ov.source, 0, ov.key, "the value holds more than one YAML document ('---'); give one value");
-  return docs.empty() ? YAML::Node(YAML::NodeType::Null) : docs[0];
+  return doc.first;
 }
 
 // Puts the override's value at its key path, creating sections on the way.
@@ -447,22 +493,23 @@ const std::vector<std::string> kTopKeys = {"name",       "description", "model",
 YAML::Node loadDocument(const std::string& text, const std::string& file) {
   size_t at = 0;
   if (const std::string why = badUtf8(text, &at); !why.empty()) throw InputError(file, lineAt(text, at), "", why);
-  std::vector<YAML::Node> docs;
+  std::pair<YAML::Node, int> doc;
   try {
-    docs = YAML::LoadAll(text);
+    doc = firstDocument(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(file, e.mark.line + 1, "", fmt::format("YAML syntax error: {}", e.msg));
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.is_null() ? 0 : e.mark.line + 1, "", fmt::format("cannot read YAML: {}", e.msg));
   }
-  if (docs.empty() || docs[0].IsNull())
+  const YAML::Node& first = doc.first;
+  if (!first.IsDefined() || first.IsNull())
     throw InputError(file, 0, "", "the scenario is empty; expected a map with the keys " + join(kTopKeys, ", "));
-  if (docs.size() > 1)
-    throw InputError(file, docs[1].Mark().line + 1, "", "more than one YAML document ('---'); a scenario is one");
-  if (!docs[0].IsMap())
-    throw InputError(file, docs[0].Mark().line + 1, "",
-                     fmt::format("expected a map with the keys {}, got {}", join(kTopKeys, ", "), describe(docs[0])));
-  return docs[0];
+  if (doc.second > 0)
+    throw InputError(file, doc.second, "", "more than one YAML document ('---'); a scenario is one");
+  if (!first.IsMap())
+    throw InputError(file, first.Mark().line + 1, "",
+                     fmt::format("expected a map with the keys {}, got {}", join(kTopKeys, ", "), describe(first)));
+  return first;
 }
 
 // The derived values of the water section and the defaults that depend on the robot.

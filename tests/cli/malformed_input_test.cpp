@@ -139,6 +139,11 @@ std::vector<Case> cases() {
   c.push_back({"a 300-character name", "name: " + std::string(300, 'n') + "\n", {}, "FILE:1: name: ",
                "at most 100"});
 
+  // yaml-cpp 0.7's LoadAll loops for ever on these (found by the fuzzer)
+  c.push_back({"a lone comma", ",", {}, "FILE: ", "the scenario is empty"});
+  c.push_back({"a comma line after a map", "name: x\n,\n", {}, "FILE:", "YAML"});
+  c.push_back({"--set a lone comma", "name: x\n", {"--set", "gait.alpha=,"}, "--set: gait.alpha: ", "more than one YAML document"});
+
   // ---- sizes and ranges ---------------------------------------------------------------
   c.push_back({"too many links", "robot:\n  links: 100001\n", {}, "FILE:2: robot.links: ", "from 2 to 100000"});
   c.push_back({"per-joint list of the wrong length", kPedal + "  eta: [1, 2]\n", {}, "FILE:5: gait.eta: ",

@@ -14,6 +14,13 @@ target_link_libraries(_snakesim PRIVATE snakesim::snakesim)
 # library is compiled position-independent (-fPIC) when the module is built
 # (the CLI, the benchmarks and the tests then link the same objects).
 set_target_properties(snakesim_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# -fPIC alone lets GCC assume any global function may be interposed, so it
+# stops inlining them within their own file (GroundFriction::linkForce_L into
+# apply, measured: +7 % instructions per demo step under callgrind). The
+# library never relies on interposition.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(snakesim_lib PRIVATE -fno-semantic-interposition)
+endif()
 target_compile_options(_snakesim PRIVATE -Wall -Wextra)
 
 set(SNAKESIM_PY_PACKAGE ${CMAKE_CURRENT_BINARY_DIR}/snakesim)

@@ -353,8 +353,11 @@ struct CliResult {
 };
 
 CliResult runCli(const std::string& args) {
+  // one pair of files per test: ctest runs the tests of this file in parallel
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const fs::path dir = scratch();
-  const fs::path out = dir / "cli_stdout.txt", err = dir / "cli_stderr.txt";
+  const std::string stem = fmt::format("cli_{}.{}", info->test_suite_name(), info->name());
+  const fs::path out = dir / (stem + ".stdout"), err = dir / (stem + ".stderr");
   const std::string cmd = fmt::format("'{}' {} > '{}' 2> '{}' < /dev/null", SNAKESIM_BINARY, args, out.string(), err.string());
   const int status = std::system(cmd.c_str());
   CliResult r;

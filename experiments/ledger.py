@@ -2,10 +2,12 @@
 """The reproduction ledger: every headline number of the five papers beside snakesim's.
 
 Usage:
-  ledger.py run SNAKESIM OUTDIR [--quick] [--jobs N] [--test-bin DIR] [--reuse]
+  ledger.py run SNAKESIM OUTDIR [--quick] [--jobs N] [--test-bin DIR] [--reuse] [--only 000,003]
       runs the paper experiments (in parallel, with progress) and writes
       OUTDIR/ledger.csv and OUTDIR/reproduction.md; --reuse keeps the runs
-      already under OUTDIR/runs (a failed run is always rerun)
+      already under OUTDIR/runs (a failed run is always rerun); --only runs
+      and writes the rows of the papers named (a partial ledger: for
+      development, never for the committed one)
   ledger.py markdown LEDGER.csv OUT.md
       writes the markdown page from a ledger
   ledger.py check LEDGER.csv PAGE.md
@@ -124,15 +126,24 @@ def row(paper, fig, quantity, unit, paper_value, value, reading, key, fmt="{:.4g
 
 # ---- running snakesim ----------------------------------------------------------
 class Runner:
-    def __init__(self, exe, out, jobs, reuse=False):
-        self.exe, self.out, self.jobs, self.reuse = exe, out, jobs, reuse
+    def __init__(self, exe, out, jobs, reuse=False, only=()):
+        self.exe, self.out, self.jobs, self.reuse, self.only = exe, out, jobs, reuse, set(only)
         self.tasks = {}
+        self.failed = {}
+
+    def wanted(self, name):
+        """Task names start with p<paper>_ (p000_flat_0.07): --only keeps those papers."""
+        return not self.only or name[1:4] in self.only
 
     def run(self, name, scenario, sets=()):
+        if not self.wanted(name):
+            return
         self.tasks[name] = ["run", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name)] + \
                            [x for s in sets for x in ("--set", s)]
 
     def sweep(self, name, scenario, grids, sets=()):
+        if not self.wanted(name):
+            return
         self.tasks[name] = ["sweep", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name)] + \
                            [x for g in grids for x in ("--grid", g)] + [x for s in sets for x in ("--set", s)]
 
@@ -158,7 +169,7 @@ class Runner:
         self.failed = failed
 
     def summary(self, name):
-        if name in self.failed:
+        if name in self.failed or name not in self.tasks:
             return None
         return json.load(open(os.path.join(self.out, name, "summary.json")))
 
@@ -170,7 +181,7 @@ class Runner:
         return list(csv.DictReader(open(os.path.join(self.out, name, "trajectory.csv"))))
 
     def results(self, name):
-        if name in self.failed:
+        if name in self.failed or name not in self.tasks:
             return None
         return list(csv.DictReader(open(os.path.join(self.out, name, "results.csv"))))
 
@@ -423,10 +434,11 @@ def main(argv):
         jobs = int(argv[argv.index("--jobs") + 1]) if "--jobs" in argv else 2
         test_bin = argv[argv.index("--test-bin") + 1] if "--test-bin" in argv else os.path.dirname(exe)
         os.makedirs(out, exist_ok=True)
-        r = Runner(exe, os.path.join(out, "runs"), jobs, reuse="--reuse" in argv)
+        only = argv[argv.index("--only") + 1].split(",") if "--only" in argv else []
+        r = Runner(exe, os.path.join(out, "runs"), jobs, reuse="--reuse" in argv, only=only)
         plan(r, quick)
         r.execute()
-        got = rows(r, test_bin)
+        got = [x for x in rows(r, test_bin) if not only or x["paper"] in only]
         tmp = os.path.join(out, "ledger.csv.tmp")
         with open(tmp, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")

@@ -110,6 +110,13 @@ void printRunSummary(const Scenario& sc, const RunResult& rr, const std::string&
   fmt::print("{}\n", describeScenario(sc));
   fmt::print("  {} {:.4g} s of {:.4g} s simulated in {:.3g} s ({} steps)\n",
              rr.completed ? "completed:" : "STOPPED:", m.duration_s, sc.run.duration, rr.wall_time_s, rr.steps);
+  if (!rr.completed) {
+    // the numbers of a diverging state are not results (summary.json keeps them apart)
+    fmt::print("  no metrics: the run stopped early (summary.json: metrics_before_failure)\n");
+    fmt::print("  files: {}, {}\n", (std::filesystem::path(dir) / "trajectory.csv").string(),
+               (std::filesystem::path(dir) / "summary.json").string());
+    return;
+  }
   fmt::print("  forward velocity       {} m/s along [{}, {}]\n", number(m.forward_velocity_m_per_s),
              number(m.forward_direction.x()), number(m.forward_direction.y()));
   fmt::print("  average speed          {} m/s (CoM displacement {} m)\n", number(m.average_speed_m_per_s),

@@ -80,7 +80,8 @@ export function buildRunPage(root, data, api) {
     const reason = summary.failure ? `Reason: ${summary.failure}${/[.!?]$/.test(summary.failure) ? '' : '.'}` : 'No reason was recorded.';
     root.append(el('div', {class: 'notice-incomplete', id: 'notice-incomplete', role: 'alert'},
       el('strong', null, parts.join('')), ' ', reason,
-      ' Everything below shows what was computed up to then; metrics cover only that part.'));
+      ' The plots show what was computed up to then; the summary metrics are not reported (summary.json keeps' +
+      ' the numbers of that part in metrics_before_failure).'));
   }
   notesBox(root, data.notes);
 

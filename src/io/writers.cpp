@@ -166,25 +166,40 @@ ojson summaryJson(const Scenario& scenario, const System& system, const RunResul
   j["completed"] = result.completed;
   j["failure"] = result.failure;
   j["failure_time_s"] = result.completed ? ojson(nullptr) : jnum(result.failure_time);
-  j["metrics"] = metricsJson(result.metrics);
-  // a metric that is not finite is null in "metrics"; here is why
+  // a run that stopped early has no metrics: what its states gave before the
+  // failure are numbers of a diverging state (1e9 m/s, 1e20 J), not results;
+  // they are kept apart in "metrics_before_failure", each metric null in
+  // "metrics" with the reason in "metrics_null"
+  const ojson measured = metricsJson(result.metrics);
   ojson why = ojson::object();
-  for (const auto& [name, v] : numericMetrics(result.metrics)) {
-    if (name == "average_power_cycles_W" && !result.metrics.average_power_cycles_W) {
-      why[name] = "no whole gait cycle in the run";
-      continue;
+  if (!result.completed) {
+    ojson none = ojson::object();
+    for (const auto& [name, v] : measured.items()) {
+      none[name] = nullptr;
+      why[name] = fmt::format("the run stopped at t = {} s ({}); see metrics_before_failure",
+                              formatNumber(result.failure_time), result.failure);
     }
-    if (std::isfinite(v)) continue;
-    std::string reason = fmt::format("not finite ({}) over the run to t = {} s", formatNumber(v),
-                                     formatNumber(result.metrics.duration_s));
-    if (!result.completed) reason += ", the last finite state before the run diverged";
-    why[name] = reason;
+    j["metrics"] = none;
+    j["metrics_before_failure"] = measured;
+    j["metrics_null"] = why;
+  } else {
+    j["metrics"] = measured;
+    // a metric that is not finite is null in "metrics"; here is why
+    for (const auto& [name, v] : numericMetrics(result.metrics)) {
+      if (name == "average_power_cycles_W" && !result.metrics.average_power_cycles_W) {
+        why[name] = "no whole gait cycle in the run";
+        continue;
+      }
+      if (std::isfinite(v)) continue;
+      why[name] = fmt::format("not finite ({}) over the run to t = {} s", formatNumber(v),
+                              formatNumber(result.metrics.duration_s));
+    }
+    for (const auto& [name, v] : {std::pair{"com_start_m", result.metrics.com_start_m},
+                                  std::pair{"com_end_m", result.metrics.com_end_m},
+                                  std::pair{"forward_direction", result.metrics.forward_direction}})
+      if (!v.allFinite()) why[name] = "not finite (an entry is null)";
+    if (!why.empty()) j["metrics_null"] = why;
   }
-  for (const auto& [name, v] : {std::pair{"com_start_m", result.metrics.com_start_m},
-                                std::pair{"com_end_m", result.metrics.com_end_m},
-                                std::pair{"forward_direction", result.metrics.forward_direction}})
-    if (!v.allFinite()) why[name] = "not finite (an entry is null)";
-  if (!why.empty()) j["metrics_null"] = why;
   // the model as built: what a plot needs to draw the links
   ojson lengths = ojson::array(), masses = ojson::array(), inertias = ojson::array(), coms = ojson::array();
   double link_mass = 0.0;

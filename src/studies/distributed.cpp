@@ -67,7 +67,7 @@ CaseResult decode(const std::string& s, int& index) {
   return cr;
 }
 
-CaseResult runOne(const Scenario& sc, int index, const RunCasesOptions& options) {
+CaseResult runOne(const CaseSource& source, int index, const RunCasesOptions& options) {
   RunCasesOptions one;
   one.jobs = 1;
   one.after_case = options.after_case
@@ -75,7 +75,9 @@ CaseResult runOne(const Scenario& sc, int index, const RunCasesOptions& options)
                            options.after_case(index, s, sys, rr);
                          })
                        : CaseCallback{};
-  CaseResult cr = runCases({sc}, one)[0];
+  // made inside runCases, so that a case that does not load is a failed case
+  const CaseSource just_this{1, [&](size_t) { return source.make(static_cast<size_t>(index)); }};
+  CaseResult cr = runCases(just_this, one)[0];
   cr.index = index;
   return cr;
 }
@@ -139,9 +141,13 @@ std::unique_ptr<StudyTable> openStudyTableOnRank0(const std::function<std::uniqu
 }
 
 std::vector<CaseResult> runCasesDistributed(const std::vector<Scenario>& scenarios, const RunCasesOptions& options) {
+  return runCasesDistributed(CaseSource::of(scenarios), options);
+}
+
+std::vector<CaseResult> runCasesDistributed(const CaseSource& source, const RunCasesOptions& options) {
 #if SNAKESIM_HAS_MPI
-  if (!distributedActive()) return runCases(scenarios, options);
-  const int n = static_cast<int>(scenarios.size());
+  if (!distributedActive()) return runCases(source, options);
+  const int n = static_cast<int>(source.count);
   std::vector<CaseResult> results(n);
   for (int i = 0; i < n; ++i) results[i].index = i;
 
@@ -153,7 +159,7 @@ std::vector<CaseResult> runCasesDistributed(const std::vector<Scenario>& scenari
       int index = -1;
       MPI_Recv(&index, 1, MPI_INT, 0, kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (index < 0 || index >= n) break;
-      results[index] = runOne(scenarios[index], index, options);
+      results[index] = runOne(source, index, options);
       msg = encode(index, results[index]);
     }
     return results;
@@ -186,7 +192,7 @@ std::vector<CaseResult> runCasesDistributed(const std::vector<Scenario>& scenari
   };
   std::thread local([&] {
     for (int i = take(); i >= 0; i = take()) {
-      CaseResult cr = runOne(scenarios[i], i, options);
+      CaseResult cr = runOne(source, i, options);
       finished(cr);
       std::lock_guard<std::mutex> lock(mutex);
       results[i] = cr;
@@ -223,7 +229,7 @@ std::vector<CaseResult> runCasesDistributed(const std::vector<Scenario>& scenari
     if ((options.skip.empty() || !options.skip[i]) && !handed[i]) results[i].cancelled = true;
   return results;
 #else
-  return runCases(scenarios, options);
+  return runCases(source, options);
 #endif
 }
 

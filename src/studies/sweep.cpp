@@ -30,7 +30,6 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
-constexpr size_t kMaxCases = 1000000;
 // a stop within this many steps of a grid point counts as on the grid
 constexpr double kStopTolerance = 1e-9;
 
@@ -180,10 +179,40 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int job
   return runCases(scenarios, opt);
 }
 
+CaseSource CaseSource::of(const std::vector<Scenario>& scenarios) {
+  return CaseSource{scenarios.size(), [&scenarios](size_t i) { return scenarios[i]; }};
+}
+
+void studyMemoryCheck(size_t cases, const std::string& option) {
+  std::ifstream meminfo("/proc/meminfo");
+  double available_kb = -1.0;
+  for (std::string key; meminfo >> key;) {
+    double value = 0.0;
+    meminfo >> value;
+    if (key == "MemAvailable:") {
+      available_kb = value;
+      break;
+    }
+    meminfo.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  if (available_kb <= 0.0) return;
+  const double need = static_cast<double>(cases) * kStudyBytesPerCase;
+  const double allowed = 0.5 * available_kb * 1024.0;
+  if (need > allowed)
+    throw InputError(option, 0, "",
+                     fmt::format("{} cases need about {:.3g} GB for their results, more than half the {:.3g} GB "
+                                 "this machine has available; split the study",
+                                 cases, need / 1e9, available_kb * 1024.0 / 1e9));
+}
+
 std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, const RunCasesOptions& options) {
+  return runCases(CaseSource::of(scenarios), options);
+}
+
+std::vector<CaseResult> runCases(const CaseSource& source, const RunCasesOptions& options) {
   const CaseCallback& after_case = options.after_case;
   const bool progress = options.progress;
-  const int n = static_cast<int>(scenarios.size());
+  const int n = static_cast<int>(source.count);
   std::vector<CaseResult> results(n);
   for (int i = 0; i < n; ++i) results[i].index = i;
   // the cases to run, in order
@@ -211,10 +240,11 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, const R
       CaseResult& cr = results[i];
       const auto t0 = std::chrono::steady_clock::now();
       try {
-        const auto system = buildSystem(scenarios[i]);
-        Data data = initialData(scenarios[i], *system);
+        const Scenario scenario = source.make(static_cast<size_t>(i));
+        const auto system = buildSystem(scenario);
+        Data data = initialData(scenario, *system);
         std::atomic<double>& f = fraction[k];
-        RunResult rr = runScenario(scenarios[i], *system, data, [&f](double x) {
+        RunResult rr = runScenario(scenario, *system, data, [&f](double x) {
           f = x;
           if (studyInterruptSignal() != 0) throw CaseCancelled{};
         });
@@ -225,7 +255,7 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, const R
         cr.steps = rr.steps;
         if (after_case) {
           try {
-            after_case(i, scenarios[i], *system, rr);
+            after_case(i, scenario, *system, rr);
           } catch (...) {
             // a failed write fails the sweep: stop taking cases
             std::lock_guard<std::mutex> lock(mutex);
@@ -328,7 +358,13 @@ CaseResult caseFromStudyRow(const std::vector<std::string>& row, size_t n_params
 StudyRun runStudyCases(const std::vector<Scenario>& scenarios, const std::vector<std::string>& ids,
                        const std::vector<std::vector<std::string>>& params, StudyTable* table,
                        const RunCasesOptions& options) {
-  const int n = static_cast<int>(scenarios.size());
+  return runStudyCases(CaseSource::of(scenarios), ids, params, table, options);
+}
+
+StudyRun runStudyCases(const CaseSource& source, const std::vector<std::string>& ids,
+                       const std::vector<std::vector<std::string>>& params, StudyTable* table,
+                       const RunCasesOptions& options) {
+  const int n = static_cast<int>(source.count);
   const size_t n_metrics = metricNames().size();
   RunCasesOptions opt = options;
   opt.skip.assign(n, false);
@@ -344,7 +380,7 @@ StudyRun runStudyCases(const std::vector<Scenario>& scenarios, const std::vector
     };
   }
   StudyRun run;
-  run.cases = distributedActive() ? runCasesDistributed(scenarios, opt) : runCases(scenarios, opt);
+  run.cases = distributedActive() ? runCasesDistributed(source, opt) : runCases(source, opt);
   if (distributedRank() != 0) return run;  // rank 0 holds the table and the results
   for (int i = 0; i < n; ++i) {
     CaseResult& cr = run.cases[i];
@@ -390,21 +426,26 @@ SweepResult runSweep(const std::string& scenario_file, const SweepOptions& optio
   }
   SweepResult sweep;
   sweep.case_values = expandGrid(options.grid);
+  studyMemoryCheck(sweep.case_values.size(), "--grid");
 
-  // load and validate every case before running any
-  std::vector<Scenario> scenarios;
-  scenarios.reserve(sweep.case_values.size());
-  std::string text;
-  for (const auto& values : sweep.case_values) {
+  // every value of every axis, with the other axes at their first value,
+  // before running any case; the combinations are checked as they run
+  auto overridesOf = [&](const std::vector<Override>& values) {
     std::vector<Override> ovs = options.overrides;
     ovs.insert(ovs.end(), values.begin(), values.end());
-    if (scenarios.empty()) {
-      scenarios.push_back(loadScenario(scenario_file, ovs));
-      text = readFileText(scenario_file);
-    } else {
-      scenarios.push_back(parseScenario(text, scenario_file, ovs));
+    return ovs;
+  };
+  loadScenario(scenario_file, overridesOf(sweep.case_values.front()));
+  const std::string text = readFileText(scenario_file);
+  for (size_t k = 0; k < options.grid.size(); ++k)
+    for (size_t v = 1; v < options.grid[k].values.size(); ++v) {
+      std::vector<Override> values = sweep.case_values.front();
+      values[k].value = options.grid[k].values[v];
+      parseScenario(text, scenario_file, overridesOf(values));
     }
-  }
+  const CaseSource source{sweep.case_values.size(), [&](size_t i) {
+                            return parseScenario(text, scenario_file, overridesOf(sweep.case_values[i]));
+                          }};
 
   // what the study is, for --resume
   ojson grid = ojson::array();
@@ -446,7 +487,7 @@ SweepResult runSweep(const std::string& scenario_file, const SweepOptions& optio
     params.push_back(p);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  StudyRun run = runStudyCases(scenarios, ids, params, table.get(), run_opt);
+  StudyRun run = runStudyCases(source, ids, params, table.get(), run_opt);
   sweep.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (distributedRank() != 0) return sweep;  // rank 0 writes the files
   sweep.cases = std::move(run.cases);

@@ -231,7 +231,7 @@ void ControlOrientedSystem::appendRow(const Data& data, const Vec2& fwd, std::ve
 std::string ControlOrientedSystem::firstBadQuantity(const Data& data) const {
   const Eigen::VectorXd x = stateOf(data);
   for (int i = 0; i < x.size(); ++i)
-    if (!std::isfinite(x[i])) return fmt::format("state[{}] = {}", i, x[i]);
+    if (!soundValue(x[i])) return fmt::format("state[{}] = {}", i, x[i]);
   for (int i = 0; i < data.qacc.size(); ++i)
     if (!std::isfinite(data.qacc[i])) return fmt::format("acceleration[{}] = {}", i, data.qacc[i]);
   return "";

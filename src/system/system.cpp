@@ -141,9 +141,9 @@ void System::appendRow(const Data& data, const Vec2& forward, std::vector<double
 std::string System::firstBadQuantity(const Data& data) const {
   const Model& m = model_;
   for (int i = 0; i < m.nv; ++i)
-    if (!std::isfinite(data.q[i])) return fmt::format("q of {} = {}", m.body_name[i], data.q[i]);
+    if (!soundValue(data.q[i])) return fmt::format("q of {} = {}", m.body_name[i], data.q[i]);
   for (int i = 0; i < m.nv; ++i)
-    if (!std::isfinite(data.v[i])) return fmt::format("velocity of {} = {}", m.body_name[i], data.v[i]);
+    if (!soundValue(data.v[i])) return fmt::format("velocity of {} = {}", m.body_name[i], data.v[i]);
   for (int i = 0; i < data.act.size(); ++i)
     if (!std::isfinite(data.act[i])) return fmt::format("force-law state act[{}] = {}", i, data.act[i]);
   for (int i = 0; i < m.nv; ++i)

@@ -236,6 +236,11 @@ TEST(PreflightDivergence, TheTrajectoryEndsOnTheLastFiniteState) {
   std::istringstream csv(slurp(dir / "d" / "trajectory.csv"));
   std::string line;
   std::getline(csv, line);
+  std::vector<std::string> header;
+  {
+    std::istringstream names(line);
+    for (std::string n; std::getline(names, n, ',');) header.push_back(n);
+  }
   std::vector<std::vector<double>> rows;
   while (std::getline(csv, line)) {
     std::vector<double> row;
@@ -244,22 +249,28 @@ TEST(PreflightDivergence, TheTrajectoryEndsOnTheLastFiniteState) {
     while (std::getline(fields, f, ',')) row.push_back(std::strtod(f.c_str(), nullptr));
     rows.push_back(row);
   }
-  // the t = 0 row and the last finite state, one step before the failure
+  // the t = 0 row and the last sound state, one step before the failure
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0][0], 0.0);
   EXPECT_GT(rows[1][0], 0.0);
   EXPECT_LT(rows[1][0], t_fail);
   for (const double v : rows[1]) EXPECT_TRUE(std::isfinite(v));
+  // sound: positions and joint angles within the divergence bound (1e10, MuJoCo's mjMAXVAL)
+  constexpr double kDivergenceBound = 1e10;
+  for (size_t c = 0; c < header.size(); ++c)
+    if (header[c].rfind("base_", 0) == 0 || header[c].rfind("phi_", 0) == 0)
+      EXPECT_LE(std::abs(rows[1][c]), kDivergenceBound) << header[c];
   EXPECT_EQ(j["trajectory_rows"], 2);
-  // metrics are those of the last finite state: every metric is a number or
-  // null, and each null one says why
-  EXPECT_DOUBLE_EQ(j["metrics"]["duration_s"].get<double>(), rows[1][0]);
+  // a diverged run reports no metrics (the numbers of a diverging state are
+  // not results): every metric is null and says why; what the part before
+  // gave is apart, in metrics_before_failure
+  ASSERT_TRUE(j.contains("metrics_null"));
   for (const auto& [name, v] : j["metrics"].items()) {
-    if (v.is_null()) {
-      ASSERT_TRUE(j.contains("metrics_null")) << name;
-      EXPECT_TRUE(j["metrics_null"][name].is_string()) << name;
-    }
+    EXPECT_TRUE(v.is_null()) << name;
+    EXPECT_TRUE(j["metrics_null"][name].is_string()) << name;
   }
+  ASSERT_TRUE(j.contains("metrics_before_failure"));
+  EXPECT_DOUBLE_EQ(j["metrics_before_failure"]["duration_s"].get<double>(), rows[1][0]);
 }
 
 // ---- report --------------------------------------------------------------------------

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <nlohmann/json.hpp>
 
 #include "snakesim/scenario/scenario.hpp"
@@ -133,6 +134,64 @@ TEST(SweepValidation, ABadCaseStopsTheSweepBeforeAnyRuns) {
   }
   EXPECT_FALSE(fs::exists(dir / "out" / "results.csv"));
   EXPECT_FALSE(fs::exists(dir / "out" / "sweep.json"));
+}
+
+// Values are checked one axis at a time (the others at their first value);
+// a combination that validate() refuses is found when its case runs: that
+// case fails with the message, the others run.
+TEST(SweepValidation, ACombinationThatDoesNotValidateIsAFailedCase) {
+  const fs::path dir = scratch("lazy_combination");
+  const fs::path file = writeScenario(dir, kTiny);
+  SweepOptions opt;
+  // checked up front: (0.05, 1e-4), (0.00015, 1e-4), (0.05, 2e-4); the
+  // fourth case has dt = 2e-4 s longer than the 1.5e-4 s run
+  opt.grid = {parseGrid("run.duration=[0.05, 0.00015]"), parseGrid("integrator.dt=[1.0e-4, 2.0e-4]")};
+  opt.out_dir = (dir / "out").string();
+  const SweepResult res = runSweep(file.string(), opt);
+  ASSERT_EQ(res.cases.size(), 4u);
+  EXPECT_TRUE(res.cases[0].completed) << res.cases[0].failure;
+  EXPECT_TRUE(res.cases[1].completed) << res.cases[1].failure;
+  EXPECT_TRUE(res.cases[2].completed) << res.cases[2].failure;
+  EXPECT_FALSE(res.cases[3].completed);
+  EXPECT_NE(res.cases[3].failure.find("integrator.dt"), std::string::npos) << res.cases[3].failure;
+  EXPECT_EQ(res.failed(), 1);
+  const auto rows = readCsv(dir / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[4][columnOf(rows[0], "completed")], "0");
+}
+
+// The grid is not held as scenarios: a sweep's memory per case is its
+// results (about 3 kB), not a Scenario each (about 60 kB when every case was
+// loaded before the first ran).
+TEST(SweepValidation, MemoryPerCaseIsTheResultsNotTheScenarios) {
+  constexpr int kCases = 500;
+  constexpr double kMaxBytesPerCase = 16e3;
+  const fs::path dir = scratch("lazy_memory");
+  const fs::path file = writeScenario(dir, kTiny);
+  SweepOptions opt;
+  opt.grid = {parseGrid(fmt::format("gait.alpha=0.2:{}:0.0001", 0.2 + 0.0001 * (kCases - 1)))};
+  opt.overrides = {parseOverride("run.duration=0.0002", "--set")};
+  opt.out_dir = (dir / "out").string();
+  opt.jobs = 1;
+  rusage before{}, after{};
+  getrusage(RUSAGE_SELF, &before);
+  const SweepResult res = runSweep(file.string(), opt);
+  getrusage(RUSAGE_SELF, &after);
+  ASSERT_EQ(res.completed, kCases);
+  const double grown = 1024.0 * static_cast<double>(after.ru_maxrss - before.ru_maxrss);  // ru_maxrss in kB
+  EXPECT_LT(grown / kCases, kMaxBytesPerCase) << grown / kCases << " bytes per case";
+}
+
+TEST(SweepValidation, AGridBeyondTheMachinesMemoryIsRefused) {
+  // 1e12 cases need 4 PB: no machine running this has half of that free
+  try {
+    studyMemoryCheck(static_cast<size_t>(1e12), "--grid");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--grid: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("available"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(studyMemoryCheck(1000, "--grid"));
 }
 
 TEST(SweepValidation, UnknownGridKeyNamesTheGrid) {

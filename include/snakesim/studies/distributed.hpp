@@ -48,5 +48,7 @@ std::unique_ptr<StudyTable> openStudyTableOnRank0(const std::function<std::uniqu
 /// failure, steps, wall time) and calls options.on_finished for each finished
 /// case, on rank 0; on the other ranks it returns what they ran.
 std::vector<CaseResult> runCasesDistributed(const std::vector<Scenario>& scenarios, const RunCasesOptions& options);
+/// The same over cases made on demand (every rank makes the cases it runs).
+std::vector<CaseResult> runCasesDistributed(const CaseSource& source, const RunCasesOptions& options);
 
 }  // namespace snakesim

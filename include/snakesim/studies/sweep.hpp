@@ -58,6 +58,17 @@ int metricIndex(const std::string& name, const std::string& option);
 using CaseCallback =
     std::function<void(int index, const Scenario& scenario, const System& system, const RunResult& result)>;
 
+/// The cases of a study, made one at a time by the worker that runs them, so
+/// that a large grid is never held as scenarios all at once (a Scenario is
+/// tens of kB). make(i) may throw (an InputError for a combination of values
+/// that validate() refuses): that case fails with the message, the others run.
+struct CaseSource {
+  size_t count = 0;
+  std::function<Scenario(size_t index)> make;
+  /// The scenarios of a list (held by reference: it must outlive the source).
+  static CaseSource of(const std::vector<Scenario>& scenarios);
+};
+
 /// Runs the scenarios on `jobs` threads (0 = all cores). A case that diverges
 /// or throws is a failed case; the others still run. progress: a line on
 /// stderr, updated a few times a second.
@@ -76,6 +87,8 @@ struct RunCasesOptions {
 /// The same with options. Once studyInterruptSignal() is set no case starts
 /// and running cases are cancelled (CaseResult::cancelled).
 std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, const RunCasesOptions& options);
+/// The same over cases made on demand.
+std::vector<CaseResult> runCases(const CaseSource& source, const RunCasesOptions& options);
 
 /// A study's table columns: id column, parameter columns, then "completed",
 /// every metric (metricNames()), and "failure" (why a case did not complete).
@@ -103,6 +116,10 @@ struct StudyRun {
 StudyRun runStudyCases(const std::vector<Scenario>& scenarios, const std::vector<std::string>& ids,
                        const std::vector<std::vector<std::string>>& params, StudyTable* table,
                        const RunCasesOptions& options);
+/// The same over cases made on demand (source.count == ids.size()).
+StudyRun runStudyCases(const CaseSource& source, const std::vector<std::string>& ids,
+                       const std::vector<std::vector<std::string>>& params, StudyTable* table,
+                       const RunCasesOptions& options);
 
 struct SweepOptions {
   std::vector<Override> overrides;  ///< --set, applied before the grid values
@@ -123,11 +140,25 @@ struct SweepResult {
   double wall_time_s = 0.0;
 };
 
-/// Expands the grid, loads and validates every case and checks the output
-/// folder (throws InputError before running any), runs them, and writes the
-/// files when out_dir is set. Throws StudyInterrupted (studies/interrupt.hpp)
+/// Checks the grid before running any case (throws InputError): its size
+/// against kMaxCases and the memory the results need (studyMemoryCheck), and
+/// every value of every axis, each in a scenario with the other axes at their
+/// first value (sum, not product, of the axis lengths). Then checks the
+/// output folder, runs the cases, each loaded and validated by the worker
+/// that runs it (a combination that validate() refuses is a failed case), and
+/// writes the files when out_dir is set. Throws StudyInterrupted (studies/interrupt.hpp)
 /// after writing the finished cases when SIGINT/SIGTERM stopped it.
 SweepResult runSweep(const std::string& scenario_file, const SweepOptions& options);
+
+/// The most cases a sweep takes (the grid is refused beyond it).
+inline constexpr size_t kMaxCases = 1000000;
+/// Bytes of results a study holds per case while it runs (CaseResult, its
+/// table row and parameters; measured with bench/sweep_memory.sh).
+inline constexpr double kStudyBytesPerCase = 4096.0;
+/// Throws InputError(option, 0, "", ...) when `cases` cases would need more
+/// than half the memory this machine has available (/proc/meminfo
+/// MemAvailable; no check where that cannot be read).
+void studyMemoryCheck(size_t cases, const std::string& option);
 
 /// Column names of results.csv for this grid: case, the keys, completed,
 /// the metrics, failure (no wall time: that is in timings.csv).

@@ -5,6 +5,7 @@
 /// trajectory and metrics read. Two systems implement it: the multibody
 /// System (system/system.hpp) and paper 001's control-oriented swimmer
 /// (system/control_oriented_001.hpp).
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,15 @@ namespace snakesim {
 /// velocity; phi_i, phi_dot_i, tau_i, phi_ref_i per joint; actuator power;
 /// kinetic and potential energy.
 std::vector<std::string> standardTrajectoryColumns(int njoint);
+
+/// A position or velocity entry beyond this magnitude (m, rad, m/s, rad/s)
+/// means the run diverged, as MuJoCo's mjMAXVAL (1e10) does for qpos and
+/// qvel: no snake robot gets there, and the metrics of a state that far out
+/// would be numbers without meaning.
+inline constexpr double kDivergenceBound = 1e10;
+
+/// Whether x is finite and within kDivergenceBound.
+inline bool soundValue(double x) { return std::abs(x) <= kDivergenceBound; }  // false for NaN too
 
 class OdeSystem {
  public:
@@ -38,7 +48,8 @@ class OdeSystem {
   virtual std::vector<std::string> trajectoryColumns() const = 0;
   /// Appends one row at data's state (forward() evaluated there).
   virtual void appendRow(const Data& data, const Vec2& forward, std::vector<double>& out) const = 0;
-  /// The first non-finite state entry, named, or "" when all are finite.
+  /// The first state entry that is not finite or whose magnitude exceeds
+  /// kDivergenceBound, named, or "" when all are sound.
   virtual std::string firstBadQuantity(const Data& data) const = 0;
   /// What the metrics integrate, at data's state (forward() evaluated there).
   virtual LocomotionSample sample(const Data& data) const = 0;

@@ -6,7 +6,9 @@
 #   --grid gait.alpha=0.0872664626:1.0471975512:0.0872664626    (5..60 deg by 5)
 #   --grid gait.omega=0.5235987756:3.6651914292:0.5235987756    (30..210 deg/s by 30)
 #   --grid gait.delta=0.1745329252:1.5707963268:0.1745329252    (10..90 deg by 10)
-# Power: average_power_cycles_W (eq 28 over whole gait cycles) in results.csv.
+# Power: average_power_cycles_W (eq 28 over whole gait cycles) and
+# power_last_cycle_W (eq 28 over the last whole cycle, the steady state) in
+# results.csv.
 #
 # Values the paper gives: n = 9, 2l = 0.18 m, m = 0.8 kg, 2a = 0.11 m,
 # 2b = 0.10 m, rho = 1000 kg/m^3, C_f = 0.03, C_D = C_A = C_M = 1, k_p = 20,
@@ -15,9 +17,11 @@
 # kg m^2, lambda2 = 1.2024e-3 N m s, lambda3 = 8.116e-5 N m s^2, with
 # l = 0.09 m; the nonlinear drag takes c_t and c_n as eq 8 writes it).
 # Assumed, with the reason:
-#  - the fixed gait values (alpha 30 deg, omega 90 deg/s, delta 40 deg) and
-#    the sweep ranges: the paper reports the experiments' ranges only as
-#    figure axes; these bracket them.
+#  - the sweep ranges: the paper reports them only as figure axes; these
+#    bracket them. The fixed gait values are the captions of Figs. 14-16
+#    (omega 120 deg/s and delta 30 deg while alpha varies; alpha 30 deg and
+#    delta 30 deg while omega varies; alpha 30 deg while delta varies, the
+#    extraction lost that caption's omega: 120 deg/s as in panel a).
 #  - 30 s runs and the integrator, as in paper001_complex.yaml.
 name: paper001_robot
 description: "Paper 001 robot-like case (Mamba): n 9, 2l 0.18 m, m 0.8 kg, elliptic 0.11 x 0.10 m section"
@@ -40,9 +44,9 @@ environment:
 gait:
   type: sinusoid
   pattern: lateral_undulation
-  alpha: 0.5235987756        # 30 deg
-  omega: 1.5707963268        # 90 deg/s
-  delta: 0.6981317008        # 40 deg
+  alpha: 0.5235987756        # 30 deg (Figs. 14-16 captions)
+  omega: 2.0943951024        # 120 deg/s (Figs. 14-16 captions)
+  delta: 0.5235987756        # 30 deg (Figs. 14-16 captions)
   phi0: 0
 
 controller: {type: computed_torque, kp: 20, kd: 5}

@@ -14,6 +14,7 @@ const METRIC_HELP = {
   energy_net_J: '∫ Σ τᵢ φ̇ᵢ dt',
   average_power_W: 'paper 001 eq 28 over the run',
   average_power_cycles_W: 'paper 001 eq 28 over whole gait cycles',
+  power_last_cycle_W: 'paper 001 eq 28 over the last whole gait cycle',
   energy_per_distance_J_per_m: 'paper 002 eq 14',
   cost_of_transport: 'energy_abs / (m g distance)',
   mean_square_torque_N2m2: '(1/T) ∫ Σ τᵢ² dt',

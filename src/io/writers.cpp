@@ -170,7 +170,8 @@ ojson summaryJson(const Scenario& scenario, const System& system, const RunResul
   // a metric that is not finite is null in "metrics"; here is why
   ojson why = ojson::object();
   for (const auto& [name, v] : numericMetrics(result.metrics)) {
-    if (name == "average_power_cycles_W" && !result.metrics.average_power_cycles_W) {
+    if ((name == "average_power_cycles_W" && !result.metrics.average_power_cycles_W) ||
+        (name == "power_last_cycle_W" && !result.metrics.power_last_cycle_W)) {
       why[name] = "no whole gait cycle in the run";
       continue;
     }

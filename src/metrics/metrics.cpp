@@ -64,6 +64,8 @@ void MetricsAccumulator::update(double t, const LocomotionSample& s) {
     while (h > 0.0 && t >= t0_ + (cycles_ + 1) * *period_ - 1e-9 * *period_) {
       const double t_cycle = std::min(t, t0_ + (cycles_ + 1) * *period_);
       const double frac = std::clamp((t_cycle - t_prev_) / h, 0.0, 1.0);
+      prev_cycle_energy_ = cycle_energy_;
+      prev_cycle_time_ = cycle_time_;
       cycle_energy_ = e_abs_ - de_abs + frac * de_abs;
       cycle_time_ = t_cycle - t0_;
       ++cycles_;
@@ -95,6 +97,9 @@ Metrics MetricsAccumulator::finish(double t, const LocomotionSample& s, double w
   }
   m.gait_cycles = cycles_;
   if (cycles_ > 0 && cycle_time_ > 0.0) m.average_power_cycles_W = cycle_energy_ / cycle_time_;
+  // paper 001 eq 28 with T = the last whole gait cycle
+  if (cycles_ > 0 && cycle_time_ > prev_cycle_time_)
+    m.power_last_cycle_W = (cycle_energy_ - prev_cycle_energy_) / (cycle_time_ - prev_cycle_time_);
   m.normal_slip_distance_m = slip_int_;
   if (m.com_displacement_m > 0.0) {
     // paper 002 eq 14: energy over distance travelled
@@ -121,6 +126,7 @@ std::vector<std::pair<std::string, double>> metricValues(const Metrics& m) {
           {"energy_net_J", m.energy_net_J},
           {"average_power_W", m.average_power_W},
           {"average_power_cycles_W", m.average_power_cycles_W.value_or(std::nan(""))},
+          {"power_last_cycle_W", m.power_last_cycle_W.value_or(std::nan(""))},
           {"gait_cycles", static_cast<double>(m.gait_cycles)},
           {"energy_per_distance_J_per_m", m.energy_per_distance_J_per_m},
           {"energy_per_distance_printed_J_per_m", m.energy_per_distance_printed_J_per_m},

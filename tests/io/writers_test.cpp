@@ -196,6 +196,7 @@ TEST(Writers, SummaryJsonHasTheDocumentedFields) {
   EXPECT_EQ(m["forward_direction"], nlohmann::json::array({0.6, 0.8}));
   EXPECT_TRUE(m["energy_per_distance_J_per_m"].is_null());
   EXPECT_TRUE(m["average_power_cycles_W"].is_null());
+  EXPECT_TRUE(m["power_last_cycle_W"].is_null());
   EXPECT_EQ(m["locomotive_efficiency"].get<double>(), 12.5);
   for (const auto& [name, value] : numericMetrics(f.result.metrics)) EXPECT_TRUE(m.contains(name)) << name;
   // the model as built
@@ -235,7 +236,7 @@ TEST(Writers, NumericMetricsMatchTheJsonValues) {
   const Fixture f = makeFixture(true);
   const auto j = metricsJson(f.result.metrics);
   const auto nm = numericMetrics(f.result.metrics);
-  EXPECT_EQ(nm.size(), 18u);  // the metric list of docs/output_formats.md
+  EXPECT_EQ(nm.size(), 19u);  // the metric list of docs/output_formats.md
   for (const auto& [name, value] : nm) {
     ASSERT_TRUE(j.contains(name)) << name;
     if (j[name].is_null()) EXPECT_FALSE(std::isfinite(value)) << name;

@@ -158,6 +158,37 @@ TEST(Metrics, WholeCycleAveragingDropsThePartialCycle) {
   EXPECT_GT(std::abs(P_run - P_cycles), 100.0 * kQuadratureRelTol * P_cycles) << "the test must tell them apart";
 }
 
+// The last whole cycle alone (the steady-state power): u_i = B (1 + t/T_g)
+// cos(w t), phi_i' = A w cos(w t), for 2.125 periods T_g. Over cycle k the
+// mean of |u phi'| is (n-1) A B w (k + 3/2) / 2 (the t cos(2wt) part
+// integrates to zero over a whole period), so the last whole cycle (k = 1)
+// gives (n-1) A B w 5/4 and the two whole cycles (n-1) A B w.
+TEST(Metrics, LastCyclePowerIsTheLastWholeCycleAlone) {
+  const System sys = makeSystem();
+  const Model& model = sys.model();
+  constexpr double kA = 0.4, kB = 0.5;
+  const double period = 2.0 * pi / kOmega;
+  const Filler fill = [&](double t, Data& d) {
+    rigidTranslation(0.0, Vec2(0.01, 0.0))(t, d);
+    for (int j = 0; j < model.njoint(); ++j) {
+      d.v[model.joint_dof[j]] = kA * kOmega * std::cos(kOmega * t);
+      d.qfrc_actuator[model.joint_dof[j]] = kB * (1.0 + t / period) * std::cos(kOmega * t);
+    }
+  };
+  const Metrics m = accumulate(sys, fill, 2.125 * period);
+  const int nj = model.njoint();
+  const double P_last = nj * kA * kB * kOmega * 1.25, P_cycles = nj * kA * kB * kOmega;
+  EXPECT_EQ(m.gait_cycles, 2);
+  ASSERT_TRUE(m.power_last_cycle_W.has_value());
+  ASSERT_TRUE(m.average_power_cycles_W.has_value());
+  EXPECT_NEAR(*m.power_last_cycle_W, P_last, kQuadratureRelTol * P_last);
+  EXPECT_NEAR(*m.average_power_cycles_W, P_cycles, kQuadratureRelTol * P_cycles);
+  // under a cycle: neither
+  const Metrics short_run = accumulate(sys, fill, 0.9 * period);
+  EXPECT_FALSE(short_run.power_last_cycle_W.has_value());
+  EXPECT_FALSE(short_run.average_power_cycles_W.has_value());
+}
+
 // Normal slip: a straight snake sliding sideways at v_n along its normal has
 // mean |v_normal| = v_n and slip distance v_n T; with constant torques c the
 // locomotive efficiency (paper 004 eq 13 as derived in metrics.hpp) is

@@ -32,6 +32,10 @@ struct Metrics {
   double average_power_W = 0.0;
   /// paper 001 eq 28 over the largest whole number of gait cycles (W), if periodic.
   std::optional<double> average_power_cycles_W;
+  /// paper 001 eq 28 over the last whole gait cycle only (W), if periodic: the
+  /// steady-state single-cycle power, free of the start-up transient that the
+  /// whole-cycle average above still contains.
+  std::optional<double> power_last_cycle_W;
   int gait_cycles = 0;
   /// paper 002 eq 14: joint energy over distance travelled (J/m), absolute power.
   double energy_per_distance_J_per_m = 0.0;
@@ -103,6 +107,7 @@ class MetricsAccumulator {
   double e_abs_ = 0.0, e_net_ = 0.0, e_printed_ = 0.0, tau_sq_int_ = 0.0, slip_int_ = 0.0;
   std::optional<double> period_;
   double cycle_energy_ = 0.0, cycle_time_ = 0.0;  ///< energy and time (since t0) at the last whole cycle
+  double prev_cycle_energy_ = 0.0, prev_cycle_time_ = 0.0;  ///< the same at the whole cycle before it
   int cycles_ = 0;
 };
 

@@ -2,9 +2,12 @@
 # Paper 001 experiments in one command: the simulation study (Figs. 4-9:
 # velocity against alpha, omega and delta; N = 5, 10, 20; lateral
 # undulation and eel-like; complex and control-oriented model) and the
-# robot-like case (Figs. 13-16: velocity and average power, n = 9).
-# 9 sweeps, 392 runs of 30 s simulated time: about 10 s on 2 cores with the
-# files' Dormand-Prince (about 2 minutes with --set integrator.method=trbdf2).
+# robot-like case (Figs. 13-16: velocity and average power, n = 9). The
+# control-oriented model runs under both readings of its l
+# (environment.water.l_reading: half_length, the file's default, and
+# link_length, Table 2's "length of a link").
+# 12 sweeps, 518 runs of 30 s simulated time.
+# experiments/paper001_claims.py OUTDIR prints the claims docs/water.md quotes.
 # Usage: experiments/paper001_run_all.sh [SNAKESIM_BINARY] [OUTDIR]
 # Writes OUTDIR/<model>_<parameter>/results.csv (+ sweep.json).
 set -euo pipefail
@@ -22,10 +25,12 @@ links="robot.links=[5,10,20]"
 patterns="gait.pattern=[lateral_undulation,eel_like]"
 
 # Figs. 4-9: both models, N = 5, 10, 20, both gaits
-for model in complex control_oriented; do
-  for p in alpha omega delta; do
-    "$exe" sweep "$here/paper001_$model.yaml" --grid "$links" --grid "$patterns" --grid "${!p}" \
-      --out "$out/${model}_$p"
+for p in alpha omega delta; do
+  "$exe" sweep "$here/paper001_complex.yaml" --grid "$links" --grid "$patterns" --grid "${!p}" \
+    --out "$out/complex_$p"
+  for reading in half_length link_length; do
+    "$exe" sweep "$here/paper001_control_oriented.yaml" --grid "$links" --grid "$patterns" --grid "${!p}" \
+      --set "environment.water.l_reading=$reading" --out "$out/control_oriented_${reading}_$p"
   done
 done
 # Figs. 13-16 (simulation panels): robot-like case, both gaits

@@ -21,7 +21,7 @@ namespace snakesim {
 namespace {
 
 constexpr double kRoundOff = 1e-12;       // relative agreement of two exact computations
-constexpr double kPaperDigits = 5e-4;     // paper 001 prints 4-5 significant digits
+constexpr double kExponentTol = 1e-9;     // scaling exponent of a power law, round-off
 constexpr double kDriftTolerance = 1e-3;  // relative |v_com - V_c| after the drift run
 
 // Paper 001's complex-model coefficients (simulation study).
@@ -60,27 +60,69 @@ class ConstantLinkForce final : public ForceElement {
 
 TEST(Hydrodynamics, GeometryFormulasReproducePaper001Coefficients) {
   // a = 0.03 m, b = 0.05 m, 2l = 0.14 m, rho = 1000, C_f = 0.03, C_D = C_A = C_M = 1
-  // give all five values paper 001 prints, and m = rho pi a b 2l = 0.6597 kg
-  // (neutral buoyancy) as well.
+  // give four of the five values paper 001 prints to their printed digits
+  // (within half a unit of the last one), and m = rho pi a b 2l = 0.6597 kg
+  // (neutral buoyancy) as well. mu_n does not: rho pi a^2 2l = 0.39584 kg,
+  // printed 0.3957 (1.4 units of its last digit off).
   FluidGeometry g;
   g.a = 0.03;
   g.b = 0.05;
   g.half_length = 0.07;
   const HydroCoefficients c = hydroCoefficientsFromGeometry(g);
   const HydroCoefficients p = paperCoefficients();
-  EXPECT_NEAR(c.c_t / p.c_t, 1.0, kPaperDigits);
-  EXPECT_NEAR(c.c_n / p.c_n, 1.0, kPaperDigits);
-  EXPECT_NEAR(c.mu_n / p.mu_n, 1.0, kPaperDigits);
-  EXPECT_NEAR(c.lambda1 / p.lambda1, 1.0, kPaperDigits);
-  EXPECT_NEAR(c.lambda2 / p.lambda2, 1.0, kPaperDigits);
-  EXPECT_NEAR(c.lambda3 / p.lambda3, 1.0, kPaperDigits);
+  // half a unit of the printed last digit: 0.2639, 4.2, 2.2988e-7, 4.3103e-4,
+  // and lambda3 2.2629e-5 (not printed by the paper: this file's own value)
+  EXPECT_LE(std::abs(c.c_t - p.c_t), 0.5e-4);
+  EXPECT_LE(std::abs(c.c_n - p.c_n), 0.5e-1);
+  EXPECT_LE(std::abs(c.lambda1 - p.lambda1), 0.5e-11);
+  EXPECT_LE(std::abs(c.lambda2 - p.lambda2), 0.5e-8);
+  EXPECT_LE(std::abs(c.lambda3 - p.lambda3), 0.5e-9);
+  // mu_n misses the printed 0.3957 and rounds to 0.39584
+  EXPECT_GT(std::abs(c.mu_n - p.mu_n), 0.5e-4);
+  EXPECT_LE(std::abs(c.mu_n - 0.39584), 0.5e-5);
   EXPECT_EQ(c.c_t2, c.c_t);
   EXPECT_EQ(c.c_n2, c.c_n);
-  EXPECT_NEAR(g.rho * std::numbers::pi * g.a * g.b * 2.0 * g.half_length / 0.6597, 1.0, kPaperDigits);
+  EXPECT_LE(std::abs(g.rho * std::numbers::pi * g.a * g.b * 2.0 * g.half_length - 0.6597), 0.5e-4);
   // the values, for experiments/ledger.py (docs/reproduction.md)
   std::printf("ledger_coefficient c_t %.10g\nledger_coefficient c_n %.10g\nledger_coefficient mu_n %.10g\n"
               "ledger_coefficient lambda1 %.10g\nledger_coefficient lambda2 %.10g\nledger_coefficient lambda3 %.10g\n",
               c.c_t, c.c_n, c.mu_n, c.lambda1, c.lambda2, c.lambda3);
+}
+
+// Units of ref. [2]'s formulas (docs/water.md): scaling every length by s
+// scales a coefficient built from rho and lengths as s^k, where k = 3 + the
+// power of m in its unit. An added mass (kg) is k = 3 and an added moment of
+// inertia (kg m^2) k = 5; the formulas give mu_n k = 3 but lambda1 k = 7
+// (kg m^4), lambda2 k = 4 (kg m: neither N m s nor N m s^2), lambda3 k = 5
+// (kg m^2 = N m s^2, a quadratic torque coefficient), c_t and c_n k = 2
+// (kg/m = N s^2/m^2, quadratic drag coefficients that eq 7 uses as linear
+// ones). The strip-theory values printed below (the normal added mass and
+// drag per unit length, integrated over x^2 or |x|^3 along the link) are
+// what a rotating link of these coefficients would see; docs/water.md quotes them.
+TEST(Hydrodynamics, GeometryFormulaUnitsByLengthScaling) {
+  FluidGeometry g;
+  g.a = 0.03;
+  g.b = 0.05;
+  g.half_length = 0.07;
+  FluidGeometry g2 = g;
+  constexpr double kScale = 2.0;
+  g2.a *= kScale;
+  g2.b *= kScale;
+  g2.half_length *= kScale;
+  const HydroCoefficients c = hydroCoefficientsFromGeometry(g), c2 = hydroCoefficientsFromGeometry(g2);
+  const auto power = [&](double v, double v2) { return std::log(v2 / v) / std::log(kScale); };
+  EXPECT_NEAR(power(c.c_t, c2.c_t), 2.0, kExponentTol);
+  EXPECT_NEAR(power(c.c_n, c2.c_n), 2.0, kExponentTol);
+  EXPECT_NEAR(power(c.mu_n, c2.mu_n), 3.0, kExponentTol);
+  EXPECT_NEAR(power(c.lambda1, c2.lambda1), 7.0, kExponentTol);
+  EXPECT_NEAR(power(c.lambda2, c2.lambda2), 4.0, kExponentTol);
+  EXPECT_NEAR(power(c.lambda3, c2.lambda3), 5.0, kExponentTol);
+  const double l = g.half_length;
+  // added yaw inertia of the normal added mass mu_n / 2l per metre: int x^2 dx = mu_n l^2 / 3
+  // linear and quadratic yaw drag of c_n / 2l per metre: c_n l^2 / 3 and c_n l^3 / 4
+  std::printf("strip_theory lambda1 %.4g (formula %.4g)\nstrip_theory lambda2 %.4g (formula %.4g)\n"
+              "strip_theory lambda3 %.4g (formula %.4g)\n",
+              c.mu_n * l * l / 3.0, c.lambda1, c.c_n * l * l / 3.0, c.lambda2, c.c_n2 * l * l * l / 4.0, c.lambda3);
 }
 
 TEST(Hydrodynamics, RejectsBadInput) {

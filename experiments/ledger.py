@@ -250,8 +250,16 @@ def plan(r, quick):
           [f"robot.joint_limit={TORQUE_WAVE_LIMIT_RAD}"] + (["run.duration=2"] if quick else []))
 
 
+P001_LINEARITY_TOL = 0.10  # Prop 4 "almost linearly": max/min of v/omega over the omega grid <= 1.10 (docs/water.md)
+
+
 def propositions(r, m):
-    """Paper 001 Props 2-4 over (N, gait) cases of one model: (held, total) per claim."""
+    """Paper 001 Props 2-4 over (N, gait) cases of one model: (held, total) per claim.
+
+    The same claims, grids and tolerance as tests/environment/proposition_001_test.cpp. Prop 3 rows take
+    power_last_cycle_W (eq 28 over the last whole gait cycle: eq 28 is written for one complete cycle, and the
+    last one of the 30 s run is the steady state Prop 4 converges to; average_power_cycles_W also holds the
+    start-up cycles)."""
     def cases(name, x, y):
         rows = r.results(name)
         if rows is None:
@@ -262,19 +270,27 @@ def propositions(r, m):
                 (float(row_[x]), float(row_[y])))
         return [sorted(v) for v in by.values()]
     def count(cs, test):
-        return None if cs is None else (sum(1 for c in cs if test([y for _, y in c])), len(cs))
-    rising = lambda ys: all(b > a for a, b in zip(ys, ys[1:]))
-    falling = lambda ys: all(b < a for a, b in zip(ys, ys[1:]))
-    v, P = "average_speed_m_per_s", "average_power_cycles_W"
+        return None if cs is None else (sum(1 for c in cs if test(c)), len(cs))
+    ys = lambda c: [y for _, y in c]
+    rising = lambda c: all(b > a for a, b in zip(ys(c), ys(c)[1:]))
+    falling = lambda c: all(b < a for a, b in zip(ys(c), ys(c)[1:]))
+    def linear(c):
+        k = [y / x for x, y in c]
+        return max(k) <= (1 + P001_LINEARITY_TOL) * min(k)
+    v, P = "average_speed_m_per_s", "power_last_cycle_W"
     return [
-        ("Prop 2.1, 4", "velocity rises with omega", count(cases(f"p001_{m}_omega", "gait.omega", v), rising)),
-        ("Prop 2.2", "velocity rises with alpha (first three alpha)",
-         count(cases(f"p001_{m}_alpha", "gait.alpha", v), lambda ys: rising(ys[:3]))),
-        ("Prop 2.4", "interior maximum of velocity in delta",
-         count(cases(f"p001_{m}_delta", "gait.delta", v), lambda ys: 0 < ys.index(max(ys)) < len(ys) - 1)),
-        ("Prop 3", "power rises with alpha", count(cases(f"p001_{m}_alpha", "gait.alpha", P), rising)),
-        ("Prop 3", "power rises with omega", count(cases(f"p001_{m}_omega", "gait.omega", P), rising)),
-        ("Prop 3", "power falls with delta", count(cases(f"p001_{m}_delta", "gait.delta", P), falling)),
+        ("Prop 2.1", "velocity rises with omega", count(cases(f"p001_{m}_omega", "gait.omega", v), rising)),
+        ("Prop 4", "velocity almost linear in omega (v/omega within 10 %)",
+         count(cases(f"p001_{m}_omega", "gait.omega", v), linear)),
+        ("Prop 2.2", "velocity rises with alpha, 5-15 deg",
+         count(cases(f"p001_{m}_alpha", "gait.alpha", v), lambda c: rising(c[:3]))),
+        ("Prop 2.2", "velocity rises with alpha, 5-60 deg", count(cases(f"p001_{m}_alpha", "gait.alpha", v), rising)),
+        ("Prop 2.4", "interior maximum of velocity in delta, 10-90 deg",
+         count(cases(f"p001_{m}_delta", "gait.delta", v), lambda c: 0 < ys(c).index(max(ys(c))) < len(c) - 1)),
+        ("Prop 3", "power (last cycle) rises with alpha", count(cases(f"p001_{m}_alpha", "gait.alpha", P), rising)),
+        ("Prop 3", "power (last cycle) rises with omega", count(cases(f"p001_{m}_omega", "gait.omega", P), rising)),
+        ("Prop 3", "power (last cycle) falls with delta, 10-90 deg",
+         count(cases(f"p001_{m}_delta", "gait.delta", P), falling)),
     ]
 
 

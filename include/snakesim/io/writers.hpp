@@ -32,8 +32,8 @@ std::string csvField(const std::string& text);
 void writeTrajectoryCsv(const std::string& path, const Table& table);
 
 /// The metrics of summary.json, with SI units in the key names
-/// (average_power_cycles_W is null when the gait has no whole cycle; a
-/// non-finite value is null).
+/// (average_power_cycles_W and power_last_cycle_W are null when the gait has
+/// no whole cycle; a non-finite value is null).
 nlohmann::ordered_json metricsJson(const Metrics& metrics);
 
 /// The metrics that are numbers, in summary.json's order (the metric columns

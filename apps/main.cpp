@@ -246,7 +246,7 @@ struct TaguchiArgs {
 };
 
 int cmdTaguchi(const std::string& file, const TaguchiArgs& a, const std::vector<std::string>& sets,
-               const std::string& out, int jobs, FolderMode mode) {
+               const std::string& out, int jobs, FolderMode mode, bool with_report) {
   installStudyInterruptHandlers();
   TaguchiOptions opt;
   opt.overrides = parseOverrides(sets);
@@ -264,6 +264,7 @@ int cmdTaguchi(const std::string& file, const TaguchiArgs& a, const std::vector<
   fmt::print("taguchi: {} runs of {} ({} completed, {} failed{}); wrote {}\n", res.array.runs(), res.array.name,
              res.run.completed, res.run.failed,
              res.run.resumed ? fmt::format(", {} read back by --resume", res.run.resumed) : "", (dir / "runs.csv").string());
+  if (with_report) report(out);
   if (!res.analysed) {
     fmt::print(stderr, "snakesim: error: {}\n", res.analysis_note);
     return kExitIncomplete;
@@ -335,7 +336,7 @@ void printBest(const SearchResult& res, const std::vector<std::string>& keys, co
 }
 
 int cmdSearch(const std::string& file, const SearchArgs& a, const std::vector<std::string>& sets, const std::string& out,
-              FolderMode mode) {
+              FolderMode mode, bool with_report) {
   installStudyInterruptHandlers();
   SearchOptions o = searchOptions(a, sets, out, mode);
   o.key = parseOverride(a.key + "=0", "--key").key;
@@ -355,6 +356,7 @@ int cmdSearch(const std::string& file, const SearchArgs& a, const std::vector<st
   fmt::print("search: golden-section on {} in [{}, {}], tol {}\n", o.key, formatNumber(o.bracket_lo),
              formatNumber(o.bracket_hi), formatNumber(o.tol));
   printBest(res, {o.key}, o, out, "search.json");
+  if (with_report) report(out);
   if (!res.bracketed) {
     fmt::print(stderr,
                "snakesim: error: --bracket: {},{} does not bracket an interior {} of {}: neither interior point beats "
@@ -367,7 +369,7 @@ int cmdSearch(const std::string& file, const SearchArgs& a, const std::vector<st
 }
 
 int cmdOptimise(const std::string& file, const SearchArgs& a, const std::vector<std::string>& sets,
-                const std::string& out, FolderMode mode) {
+                const std::string& out, FolderMode mode, bool with_report) {
   installStudyInterruptHandlers();
   SearchOptions o = searchOptions(a, sets, out, mode);
   const auto method = optimiseMethodByName(a.method);
@@ -383,6 +385,7 @@ int cmdOptimise(const std::string& file, const SearchArgs& a, const std::vector<
   for (const auto& k : o.keys) keys.push_back(k.key);
   fmt::print("optimise: {} over {} key(s), budget {}, seed {}\n", optimiseMethodName(o.method), keys.size(), o.budget, o.seed);
   printBest(res, keys, o, out, "optimise.json");
+  if (with_report) report(out);
   return res.best < 0 ? kExitIncomplete : kExitOk;
 }
 
@@ -468,6 +471,7 @@ int main(int argc, char** argv) {
   taguchi->add_option("--out", out, "output folder")->required();
   taguchi->add_option("--jobs", jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);
   add_folder_flags(taguchi);
+  taguchi->add_flag("--report", with_report, "also write DIR/report.html (main effects, ANOVA, optimum)");
 
   SearchArgs sa;
   auto add_direction = [&](CLI::App* cmd) {
@@ -483,6 +487,7 @@ int main(int argc, char** argv) {
   add_sets(search);
   search->add_option("--out", out, "output folder: runs.csv, search.json, best.yaml")->required();
   add_folder_flags(search);
+  search->add_flag("--report", with_report, "also write DIR/report.html");
 
   CLI::App* optimise_cmd = app.add_subcommand("optimise", "NLopt derivative-free optimisation over scenario keys");
   optimise_cmd->add_option("scenario", file, "scenario file (YAML)")->required();
@@ -501,6 +506,7 @@ int main(int argc, char** argv) {
   add_sets(optimise_cmd);
   optimise_cmd->add_option("--out", out, "output folder: runs.csv, optimise.json, best.yaml")->required();
   add_folder_flags(optimise_cmd);
+  optimise_cmd->add_flag("--report", with_report, "also write DIR/report.html");
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", file, "scenario file (YAML)")->required();
@@ -524,8 +530,8 @@ int main(int argc, char** argv) {
   fit_cmd->add_option("--out", out, "output folder: muscle_fit.json, muscle_fit.csv")->required();
 
   std::string report_dir;
-  CLI::App* report_cmd = app.add_subcommand("report", "write DIR/report.html for a run or sweep folder");
-  report_cmd->add_option("dir", report_dir, "a run or sweep output folder")->required();
+  CLI::App* report_cmd = app.add_subcommand("report", "write DIR/report.html for a run, sweep, taguchi, search or optimise folder");
+  report_cmd->add_option("dir", report_dir, "a run or study output folder")->required();
 
   try {
     app.parse(argc, argv);
@@ -546,9 +552,9 @@ int main(int argc, char** argv) {
     if (!rank_0) {
       // the other ranks run their share of the cases; rank 0 reports and sets the exit code
       if (sweep->parsed()) cmdSweep(file, grids, sets, out, jobs, keep_cases, false, folder_mode);
-      if (taguchi->parsed()) cmdTaguchi(file, tg, sets, out, jobs, folder_mode);
-      if (search->parsed()) cmdSearch(file, sa, sets, out, folder_mode);
-      if (optimise_cmd->parsed()) cmdOptimise(file, sa, sets, out, folder_mode);
+      if (taguchi->parsed()) cmdTaguchi(file, tg, sets, out, jobs, folder_mode, false);
+      if (search->parsed()) cmdSearch(file, sa, sets, out, folder_mode, false);
+      if (optimise_cmd->parsed()) cmdOptimise(file, sa, sets, out, folder_mode, false);
       return kExitOk;
     }
     if (run->parsed()) return cmdRun(file, sets, out, run->get_option("--out")->count() > 0, with_report);
@@ -560,9 +566,9 @@ int main(int argc, char** argv) {
     }
     if (export_mjcf->parsed()) return cmdExportMjcf(file, sets, out);
     if (fit_cmd->parsed()) return cmdFitMuscle(fit_csv, out);
-    if (taguchi->parsed()) return cmdTaguchi(file, tg, sets, out, jobs, folder_mode);
-    if (search->parsed()) return cmdSearch(file, sa, sets, out, folder_mode);
-    if (optimise_cmd->parsed()) return cmdOptimise(file, sa, sets, out, folder_mode);
+    if (taguchi->parsed()) return cmdTaguchi(file, tg, sets, out, jobs, folder_mode, with_report);
+    if (search->parsed()) return cmdSearch(file, sa, sets, out, folder_mode, with_report);
+    if (optimise_cmd->parsed()) return cmdOptimise(file, sa, sets, out, folder_mode, with_report);
     if (report_cmd->parsed()) {
       report(report_dir);
       return kExitOk;

@@ -48,6 +48,20 @@ snakesim_report_test(report_sweep sweep_report_test.mjs 600
 snakesim_report_test(report_sweep_grid sweep_report_test.mjs 600
   --name sweep_grid -- sweep ${SNAKESIM_REPORT_DEMO} --grid gait.alpha=0.3:0.7:0.2 --grid run.duration=1:2:1
   --keep-cases)
+# Studies: a Taguchi design of three 3-level factors on L9(3^4) (one column
+# left for the error, so the ANOVA has F and p), 1 s runs; a golden-section
+# search; a COBYLA optimisation with a constraint.
+snakesim_report_test(report_taguchi study_report_test.mjs 600
+  --name taguchi -- taguchi ${SNAKESIM_REPORT_DEMO} --factor gait.alpha=0.3,0.45,0.6 --factor gait.K_n=1,1.5,2
+  --factor robot.link_length=0.08,0.1,0.12 --response energy_per_distance_J_per_m --goal smaller
+  --set run.duration=1 --jobs 2)
+snakesim_report_test(report_search study_report_test.mjs 600
+  --name search -- search ${SNAKESIM_REPORT_DEMO} --key gait.alpha --bracket 0.2,1.2 --tol 0.1
+  --maximise forward_velocity_m_per_s --set run.duration=1)
+snakesim_report_test(report_optimise study_report_test.mjs 600
+  --name optimise -- optimise ${SNAKESIM_REPORT_DEMO} --method cobyla --key gait.alpha=0.2:1.0
+  --key gait.speed=0.08:0.24 --minimise energy_per_distance_J_per_m --constraint forward_velocity_m_per_s>=0.02
+  --budget 8 --set run.duration=1)
 # Synthetic outputs: 2 and 200 links, terrain, contacts, springs, current, lean columns.
 snakesim_report_test(report_variants fixture_report_test.mjs 900 --group variants)
 # A 60 s run stored at 1e-4 s: report under 20 MB, peaks kept, first-frame time printed.

@@ -571,6 +571,91 @@ std::string trajectoryJson(const fs::path& csv_path, long expected_rows) {
 }
 
 // ---------------------------------------------------------------------------
+// Small tables (a study's CSV files) as JSON.
+
+/// One CSV line split into fields, with the quoting csvField (io/writers.hpp)
+/// writes: a field in double quotes may hold commas and doubled quotes.
+std::vector<std::string> splitCsvFields(std::string_view line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted) {
+      if (ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (ch == '"') {
+        quoted = false;
+      } else {
+        fields.back() += ch;
+      }
+    } else if (ch == '"') {
+      quoted = true;
+    } else if (ch == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += ch;
+    }
+  }
+  return fields;
+}
+
+/// A small CSV file as {"columns": [...], "rows": [[...], ...]}: a field that
+/// is a number becomes a number (nan: null; inf and -inf stay the text "inf",
+/// "-inf", which JSON has no number for), an empty field null, any other
+/// field text. Missing fields of a short row are null.
+json csvTableJson(const fs::path& path) {
+  const std::string text = readFile(path);
+  LineReader lines(text);
+  std::string_view line;
+  if (!lines.next(line)) throw std::runtime_error("report: " + path.string() + ": empty file (no header)");
+  std::vector<std::string> columns;
+  for (const auto& f : splitCsvFields(line)) columns.emplace_back(trimField(f));
+  json rows = json::array();
+  while (lines.next(line)) {
+    const std::vector<std::string> fields = splitCsvFields(line);
+    json r = json::array();
+    for (size_t c = 0; c < columns.size(); ++c) {
+      const std::string_view field = c < fields.size() ? trimField(fields[c]) : std::string_view();
+      const double v = parseNumber(field);
+      if (std::isinf(v)) r.push_back(v > 0 ? "inf" : "-inf");
+      else if (!std::isnan(v) || field == "nan" || field == "NaN") r.push_back(std::isfinite(v) ? json(v) : json());
+      else if (field.empty()) r.push_back(nullptr);
+      else r.push_back(std::string(field));
+    }
+    rows.push_back(std::move(r));
+  }
+  return json{{"columns", columns}, {"rows", rows}};
+}
+
+/// The table of `name` in a study folder, or null with a note when the file
+/// is not there (a study that stopped before writing it).
+json optionalTable(const fs::path& root, const std::string& name, const std::string& missing,
+                   std::vector<std::string>& notes) {
+  if (!fs::exists(root / name)) {
+    notes.push_back(name + " not found: " + missing);
+    return nullptr;
+  }
+  return csvTableJson(root / name);
+}
+
+/// The kind of study a folder holds (study.json "identity.kind"), "" when it
+/// has no readable study.json.
+std::string studyKind(const fs::path& root) {
+  const fs::path path = root / "study.json";
+  if (!fs::exists(path)) return "";
+  try {
+    const json j = readJson(path);
+    const json* kind = nullptr;
+    if (j.is_object() && j.contains("identity") && j["identity"].is_object() && j["identity"].contains("kind"))
+      kind = &j["identity"]["kind"];
+    return kind && kind->is_string() ? kind->get<std::string>() : "";
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
+// ---------------------------------------------------------------------------
 // The page.
 
 std::string htmlEscape(const std::string& s) {
@@ -682,30 +767,9 @@ void writeSweepReport(const std::string& dir) {
   const json sweep = readJson(sweep_path);
 
   // results.csv as a table: numbers where a field is a number, else text.
-  const std::string text = readFile(results_path);
-  LineReader lines(text);
-  std::string_view line;
-  if (!lines.next(line)) throw std::runtime_error("report: " + results_path.string() + ": empty file (no header)");
-  const std::vector<std::string> columns = splitHeader(line);
-  json rows = json::array();
-  while (lines.next(line)) {
-    json r = json::array();
-    size_t start = 0;
-    for (size_t c = 0; c < columns.size(); ++c) {
-      size_t comma = start <= line.size() ? line.find(',', start) : std::string_view::npos;
-      std::string_view field = start <= line.size() ? line.substr(start, comma == std::string_view::npos
-                                                                             ? std::string_view::npos
-                                                                             : comma - start)
-                                                    : std::string_view();
-      start = comma == std::string_view::npos ? line.size() + 1 : comma + 1;
-      field = trimField(field);
-      const double v = parseNumber(field);
-      if (!std::isnan(v) || field == "nan" || field == "NaN") r.push_back(std::isfinite(v) ? json(v) : json());
-      else if (field.empty()) r.push_back(nullptr);
-      else r.push_back(std::string(field));
-    }
-    rows.push_back(std::move(r));
-  }
+  const json table = csvTableJson(results_path);
+  const std::vector<std::string> columns = table["columns"].get<std::vector<std::string>>();
+  const json& rows = table["rows"];
 
   // Per-case reports of kept cases (made now unless an up-to-date one exists).
   json cases = json::array();
@@ -747,6 +811,64 @@ void writeSweepReport(const std::string& dir) {
   writeFileAtomic(root / "report.html", renderPage("snakesim sweep: " + title, dumpJson(data)));
 }
 
+void writeTaguchiReport(const std::string& dir) {
+  const fs::path root(dir);
+  const fs::path study_path = root / "study.json";
+  const fs::path runs_path = root / "runs.csv";
+  if (!fs::exists(study_path)) throw std::runtime_error("report: " + study_path.string() + " not found");
+  if (!fs::exists(runs_path)) throw std::runtime_error("report: " + runs_path.string() + " not found");
+  const json study = readJson(study_path);
+  std::vector<std::string> notes;
+  const std::string no_analysis = "no analysis (the study stopped or a run did not complete)";
+  json design = optionalTable(root, "design.csv", "no design", notes);
+  json anova = optionalTable(root, "anova.csv", no_analysis, notes);
+  json effects = optionalTable(root, "main_effects.csv", no_analysis, notes);
+  json optimum = nullptr;
+  if (fs::exists(root / "optimum.json")) optimum = readJson(root / "optimum.json");
+  else notes.push_back("optimum.json not found: " + no_analysis);
+  json data = {{"kind", "taguchi"},
+               {"generator", json::parse(generatorJson())},
+               {"study", study},
+               {"design", design},
+               {"runs", csvTableJson(runs_path)},
+               {"anova", anova},
+               {"main_effects", effects},
+               {"optimum", optimum},
+               {"notes", notes}};
+  std::string title = "taguchi";
+  if (study.contains("identity") && study["identity"].is_object() && study["identity"].contains("scenario_file") &&
+      study["identity"]["scenario_file"].is_string())
+    title = study["identity"]["scenario_file"].get<std::string>();
+  writeFileAtomic(root / "report.html", renderPage("snakesim taguchi: " + title, dumpJson(data)));
+}
+
+void writeSearchReport(const std::string& dir) {
+  const fs::path root(dir);
+  const fs::path study_path = root / "study.json";
+  const fs::path runs_path = root / "runs.csv";
+  if (!fs::exists(study_path)) throw std::runtime_error("report: " + study_path.string() + " not found");
+  if (!fs::exists(runs_path)) throw std::runtime_error("report: " + runs_path.string() + " not found");
+  const json study = readJson(study_path);
+  const std::string kind = studyKind(root);
+  const std::string summary_name = kind == "optimise" ? "optimise.json" : "search.json";
+  std::vector<std::string> notes;
+  json summary = nullptr;
+  if (fs::exists(root / summary_name)) summary = readJson(root / summary_name);
+  else notes.push_back(summary_name + " not found: the study stopped before writing it");
+  json data = {{"kind", "search"},
+               {"generator", json::parse(generatorJson())},
+               {"study", study},
+               {"runs", csvTableJson(runs_path)},
+               {"summary", summary},
+               {"best_yaml", fs::exists(root / "best.yaml") ? json("best.yaml") : json()},
+               {"notes", notes}};
+  std::string title = kind;
+  if (study.contains("identity") && study["identity"].is_object() && study["identity"].contains("scenario_file") &&
+      study["identity"]["scenario_file"].is_string())
+    title = study["identity"]["scenario_file"].get<std::string>();
+  writeFileAtomic(root / "report.html", renderPage("snakesim " + kind + ": " + title, dumpJson(data)));
+}
+
 void writeReport(const std::string& dir) {
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw std::runtime_error("report: " + dir + ": no such directory");
@@ -754,9 +876,14 @@ void writeReport(const std::string& dir) {
   const bool has_results = fs::exists(root / "results.csv");
   const bool has_sweep = fs::exists(root / "sweep.json");
   if (has_results && has_sweep) return writeSweepReport(dir);
+  const std::string kind = studyKind(root);
+  if (kind == "taguchi") return writeTaguchiReport(dir);
+  if (kind == "search" || kind == "optimise") return writeSearchReport(dir);
   if (has_results) throw std::runtime_error("report: " + (root / "sweep.json").string() + " not found (results.csv is there: a sweep without its sweep.json)");
   if (has_sweep) throw std::runtime_error("report: " + (root / "results.csv").string() + " not found (sweep.json is there: a sweep without its results.csv)");
-  throw std::runtime_error("report: " + dir + ": neither a run (no summary.json) nor a sweep (no results.csv and sweep.json)");
+  throw std::runtime_error("report: " + dir +
+                           ": neither a run (no summary.json), a sweep (no results.csv and sweep.json) nor a taguchi, "
+                           "search or optimise study (no study.json naming one)");
 }
 
 }  // namespace snakesim

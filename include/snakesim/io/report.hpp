@@ -13,7 +13,11 @@
 /// "columns", "t_first", "t_last", "plot": {"decimation", "time", "series"},
 /// "anim": {"time", "series"}, "path": {"time", "series"}}, "notes"} or
 /// {"kind": "sweep", "sweep": <sweep.json>, "results": {"columns", "rows"},
-/// "cases": [{"case", "report"}], "notes"}. Each series is a string
+/// "cases": [{"case", "report"}], "notes"} or {"kind": "taguchi", "study":
+/// <study.json>, "design", "runs", "anova", "main_effects" (each a CSV file
+/// as {"columns", "rows"}, null when missing), "optimum": <optimum.json>,
+/// "notes"} or {"kind": "search", "study", "runs", "summary": <search.json or
+/// optimise.json>, "best_yaml", "notes"}. Each series is a string
 /// "f32:<base64>" of little-endian float32 values ("f64:" for times; NaN for
 /// missing), e.g. numpy.frombuffer(base64.b64decode(s[4:]), "<f4").
 #include <stdexcept>
@@ -56,9 +60,26 @@ void writeRunReport(const std::string& dir);
 /// Throws std::runtime_error naming the file when a file is missing or bad.
 void writeSweepReport(const std::string& dir);
 
-/// Writes DIR/report.html for a run (DIR/summary.json) or a sweep
-/// (DIR/results.csv + DIR/sweep.json), whichever DIR holds. Throws
-/// std::runtime_error naming the missing file(s) when it is neither.
+/// Writes DIR/report.html for a Taguchi study (DIR/study.json of kind
+/// "taguchi", DIR/runs.csv; design.csv, anova.csv, main_effects.csv and
+/// optimum.json when the analysis was written): main-effect plots of the
+/// mean S/N and of the mean response per level (one panel per factor), the
+/// ANOVA tables with the pooled error named, the optimum (predicted against
+/// the confirmation run) and the runs. Throws std::runtime_error naming the
+/// file when study.json or runs.csv is missing or bad.
+void writeTaguchiReport(const std::string& dir);
+
+/// Writes DIR/report.html for a search or optimise study (DIR/study.json of
+/// kind "search" or "optimise", DIR/runs.csv, DIR/search.json or
+/// optimise.json): the objective against the evaluation (with the best so
+/// far), the objective against each key, the best point and the table of
+/// evaluations. Throws std::runtime_error naming a missing or bad file.
+void writeSearchReport(const std::string& dir);
+
+/// Writes DIR/report.html for a run (DIR/summary.json), a sweep
+/// (DIR/results.csv + DIR/sweep.json) or a taguchi, search or optimise study
+/// (DIR/study.json naming its kind), whichever DIR holds. Throws
+/// std::runtime_error naming the missing file(s) when it is none of them.
 void writeReport(const std::string& dir);
 
 }  // namespace snakesim

@@ -29,7 +29,8 @@ STATUSES = ("reproduced", "trend_reproduced", "differs", "not_applicable")
 # kind rel: |s - p| <= tol |p|; abs: |s - p| <= tol; sign: same sign as the paper
 # (the trend; only for effects, changes and gains, where the sign is the
 # trend); digits: equal to the paper's printed digits (half a unit of its
-# last digit; paper value given as text); all: every case holds; bool: equal; info: the paper prints no
+# last digit; paper value given as text); all: every case holds; bool: equal; equal: the same value (a
+# design level; 1e-9 relative); info: the paper prints no
 # number to compare (not_applicable, the value is shown). A rel/abs row that misses its
 # tolerance but has the paper's sign (trend_sign) is trend_reproduced.
 TOLERANCES = {
@@ -43,9 +44,14 @@ TOLERANCES = {
     "001_coefficient": ("digits", None, False),
     "001_prop": ("all", None, False),
     "002_energy": ("rel", 0.10, False),
+    "002_taguchi_level": ("equal", None, False),
+    "002_taguchi_gain": ("rel", 0.25, True),
+    "002_taguchi_dominant": ("bool", None, False),
     "003_distance": ("rel", 0.25, False),
     "004_creep": ("sign", None, False),
     "004_slip": ("info", None, False),
+    "004_optimum_trend": ("all", None, False),
+    "004_optimum_values": ("info", None, False),
 }
 
 
@@ -57,6 +63,8 @@ def tolText(key):
         return f"+-{tol:g}"
     if kind == "digits":
         return "the printed digits"
+    if kind == "equal":
+        return "the same level"
     return {"info": "none (the paper prints curves only)", "bool": "equal", "all": "every case holds (most: trend)", "sign": "same sign (trend only)"}[kind]
 
 
@@ -69,6 +77,8 @@ def decide(key, paper, value):
         return "not_applicable"
     if kind == "bool":
         return "reproduced" if bool(paper) == bool(value) else "differs"
+    if kind == "equal":
+        return "reproduced" if abs(value - paper) <= 1e-9 * max(abs(paper), 1.0) else "differs"
     if kind == "all":
         held, total = value
         return "reproduced" if held == total else ("trend_reproduced" if 2 * held > total else "differs")
@@ -147,17 +157,37 @@ class Runner:
         self.tasks[name] = ["sweep", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name)] + \
                            [x for g in grids for x in ("--grid", g)] + [x for s in sets for x in ("--set", s)]
 
+    def taguchi(self, name, scenario, factors, response, goal, sets=()):
+        """A Taguchi study (snakesim taguchi): one thread, since the ledger runs tasks side by side."""
+        if not self.wanted(name):
+            return
+        self.tasks[name] = ["taguchi", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name),
+                            "--response", response, "--goal", goal, "--jobs", "1", "--force"] + \
+                           [x for f in factors for x in ("--factor", f)] + [x for s in sets for x in ("--set", s)]
+
+    def search(self, name, scenario, key, bracket, tol, maximise, sets=()):
+        """A golden-section search (snakesim search); exit 2 with search.json bracketed false is a result."""
+        if not self.wanted(name):
+            return
+        self.tasks[name] = ["search", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name),
+                            "--key", key, "--bracket", bracket, "--tol", str(tol), "--maximise", maximise, "--force"] + \
+                           [x for s in sets for x in ("--set", s)]
+
     def execute(self):
         start = time.time()
         done, failed = 0, {}
         def one(name):
             t0 = time.time()
             folder = os.path.join(self.out, name)
-            if self.reuse and any(os.path.exists(os.path.join(folder, f)) for f in ("summary.json", "results.csv")):
+            if self.reuse and any(os.path.exists(os.path.join(folder, f))
+                                  for f in ("summary.json", "results.csv", "optimum.json", "search.json")):
                 return name, 0, [], 0.0
             r = subprocess.run([self.exe] + self.tasks[name], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                                text=True)
-            return name, r.returncode, r.stderr.strip().splitlines()[-1:] , time.time() - t0
+            rc = r.returncode
+            if rc == 2 and self.tasks[name][0] == "search" and os.path.exists(os.path.join(folder, "search.json")):
+                rc = 0 if json.load(open(os.path.join(folder, "search.json"))).get("bracketed") is False else rc
+            return name, rc, r.stderr.strip().splitlines()[-1:] , time.time() - t0
         with ThreadPoolExecutor(max_workers=self.jobs) as ex:
             for f in as_completed([ex.submit(one, n) for n in self.tasks]):
                 name, rc, err, dt = f.result()
@@ -180,10 +210,16 @@ class Runner:
     def trajectory(self, name):
         return list(csv.DictReader(open(os.path.join(self.out, name, "trajectory.csv"))))
 
-    def results(self, name):
+    def results(self, name, table="results.csv"):
         if name in self.failed or name not in self.tasks:
             return None
-        return list(csv.DictReader(open(os.path.join(self.out, name, "results.csv"))))
+        return list(csv.DictReader(open(os.path.join(self.out, name, table))))
+
+    def study(self, name, file):
+        """A JSON file of a study folder (optimum.json, search.json); None when the task failed."""
+        if name in self.failed or name not in self.tasks or not os.path.exists(os.path.join(self.out, name, file)):
+            return None
+        return json.load(open(os.path.join(self.out, name, file)))
 
 
 def negPeak(rows, col, t0=4.0, period=2.0):
@@ -217,9 +253,33 @@ P001_MODEL_TEXT = {"complex": ("complex model", "-"), "co_half": ("control-orien
 P004_AXES = {"tangential": ["environment.ground.f_static_n=0", "environment.ground.l_n=0"],
              "normal": ["environment.ground.f_static_t=0", "environment.ground.l_t=0",
                         "environment.ground.f_static_n=5", "environment.ground.l_n=1.0e-5"]}
+# paper 002 sec. III: its Taguchi study (experiments/paper002_taguchi.sh's factors), Tables 6-7 and the text
+P002_FACTORS = ["gait.K_n=1,2", "robot.link_length=0.08,0.10,0.12,0.14", "robot.link_mass=0.10,0.12,0.14,0.16",
+                "gait.alpha=0.4,0.5,0.6,0.7"]
+P002_FACTOR_TEXT = (("gait.K_n", "K_n", ""), ("robot.link_length", "l", "m"), ("robot.link_mass", "m", "kg"),
+                    ("gait.alpha", "alpha", "rad"))
+P002_OPTIMUM = {"coulomb": {"gait.K_n": 1, "robot.link_length": 0.14, "robot.link_mass": 0.10, "gait.alpha": 0.5},
+                "viscous": {"gait.K_n": 1, "robot.link_length": 0.14, "robot.link_mass": 0.10, "gait.alpha": 0.4}}
+P002_GAIN_PERCENT = {"coulomb": 52.0, "viscous": 38.0}
+# paper 004 Fig. 9: golden-section searches for the winding angle (experiments/paper004_winding_angle.sh's
+# environment and bracket, a coarser tolerance and mu_t grid)
+P004_WIND_BRACKET = "0.174533,1.570796"  # 10 ... 90 deg
+P004_WIND_KN = (1, 2, 3)
+P004_WIND_MU_T = (0, 0.1, 0.2, 0.3)
+P004_WIND_MU_T_QUICK = (0, 0.3)
+P004_WIND_MU_N = (0.6, 0.8, 1.0)  # at K_n 1, mu_t 0.1
+P004_WIND_TOL_RAD = 0.02
+P004_WIND_TOL_QUICK_RAD = 0.1
+P004_WIND_SETS = ["environment.ground.f_static_n=5", "environment.ground.l_n=0", "environment.ground.f_static_t=0",
+                  "environment.ground.l_t=0"]
+
+
+def windName(kn, mut, mun):
+    return f"p004_wind_Kn{kn}_mut{mut}_mun{mun}"
 
 
 def plan(r, quick):
+    r.quick = quick
     short = ["run.duration=6"] if quick else []
     for L in LINK_LENGTHS:
         ll = [f"robot.link_length={L}"]
@@ -238,12 +298,21 @@ def plan(r, quick):
             r.sweep(f"p001_{m}_{p}", sc, shape + [g], sets + (["run.duration=6"] if quick else []))
     for fr in ("coulomb", "viscous"):
         r.run(f"p002_{fr}", f"paper002_{fr}.yaml", ["run.duration=4"] if quick else [])
+        r.taguchi(f"p002_taguchi_{fr}", f"paper002_{fr}.yaml", P002_FACTORS, "energy_per_distance_J_per_m", "smaller",
+                  ["run.duration=4"] if quick else [])
     r.run("p003_locomotion", os.path.join("drafts", "paper003_locomotion.yaml"), ["run.duration=2"] if quick else [])
     for case in ("case1", "case2"):
         for axis, sets in P004_AXES.items():
             for phase in ("paper002", "paper004"):
                 r.run(f"p004_{case}_{axis}_{phase}", f"paper004_{case}.yaml",
                       sets + [f"gait.phase_reference={phase}"] + (["run.duration=2"] if quick else []))
+    tol = P004_WIND_TOL_QUICK_RAD if quick else P004_WIND_TOL_RAD
+    cases = [(kn, mut, 0.8) for kn in P004_WIND_KN for mut in (P004_WIND_MU_T_QUICK if quick else P004_WIND_MU_T)]
+    cases += [(1, 0.1, mun) for mun in P004_WIND_MU_N if (1, 0.1, mun) not in cases]
+    for kn, mut, mun in cases:
+        r.search(windName(kn, mut, mun), "paper004_case1.yaml", "gait.alpha", P004_WIND_BRACKET, tol,
+                 "locomotive_efficiency", P004_WIND_SETS + [f"gait.K_n={kn}", f"environment.ground.mu_t={mut}",
+                                                            f"environment.ground.mu_n={mun}"])
     r.run("p004_torque_wave", "paper004_torque_wave.yaml", ["run.duration=2"] if quick else [])
     # the same with joint limits (paper 004 gives none; 60 deg, the stop's default stiffness and damping)
     r.run("p004_torque_wave_limit", "paper004_torque_wave.yaml",
@@ -334,6 +403,28 @@ def rows(r, test_bin):
             out.append(row("002", f"Table {2 if fr == 'coulomb' else 3}, row 1",
                            f"energy per distance, {fr} friction", "J/m", p, r.metric(f"p002_{fr}", key), reading,
                            "002_energy"))
+    # paper 002: the Taguchi study's optimum (Tables 4-7 and the text)
+    for fr in ("coulomb", "viscous"):
+        n = f"p002_taguchi_{fr}"
+        o = r.study(n, "optimum.json")
+        anova = r.results(n, "anova.csv")
+        rd = (f"L32(2^1 4^9), {'4 s runs (--quick)' if getattr(r, 'quick', False) else '16 s runs'}, curve speed "
+              f"s' 0.16 m/s (paper002_{fr}.yaml; the paper gives none)")
+        opt_table, anova_table = ("Table 6", "Table 4") if fr == "coulomb" else ("Table 7", "Table 5")
+        for key, label, unit in P002_FACTOR_TEXT:
+            v = None if o is None else float(o["optimum"][key]["value"])
+            out.append(row("002", opt_table, f"Taguchi optimum: level of {label}, {fr} friction", unit,
+                           P002_OPTIMUM[fr][key], v, rd, "002_taguchi_level"))
+        gain = None if o is None or "improvement" not in o else -o["improvement"]["response_percent"]
+        text = "; its Table 7 gives 43 %" if fr == "viscous" else ""
+        out.append(row("002", "sec. III text", f"energy per distance the confirmed optimum saves on run 1, {fr} "
+                       f"(paper's text{text})", "%", P002_GAIN_PERCENT[fr], gain, rd, "002_taguchi_gain"))
+        dominant = None
+        if anova is not None:
+            sn = [x for x in anova if x["analysis"] == "sn" and x["source"] not in ("error", "total")]
+            dominant = max(sn, key=lambda x: float(x["ss"]))["source"] == "gait.K_n"
+        out.append(row("002", anova_table, f"K_n dominant (largest SS in the ANOVA of the S/N), {fr}", "", True,
+                       dominant, rd, "002_taguchi_dominant"))
     # paper 003 (only if a runnable scenario exists; the muscle bench is not a scenario)
     d3 = r.metric("p003_locomotion", "com_displacement_m")
     why = r.failed.get("p003_locomotion", "").split(": error: ")[-1].replace(os.path.dirname(HERE) + os.sep, "")[:160]
@@ -351,6 +442,7 @@ def rows(r, test_bin):
                 out.append(row("004", f"simulation one, {case.replace('case', 'case ')}",
                                "normal slip distance per link", "m", "curve only", r.metric(n, "normal_slip_distance_m"),
                                rd, "004_slip"))
+    out += windingRows(r)
     for name, reading in (("p004_torque_wave", "no joint limits"), ("p004_torque_wave_limit", "joint limit 60 deg")):
         d = r.metric(name, "forward_distance_m")
         out.append(row("004", "simulation two", "torque wave: forward distance in 10 s", "m", "creeps forward", d,
@@ -372,6 +464,58 @@ def rows(r, test_bin):
         if "joint_limit_energy_J" in traj[0]:
             out.append(row("004", "simulation two", "torque wave: energy the joint stops took", "J", "no stops in the paper",
                            float(traj[-1]["joint_limit_energy_J"]), reading, "004_slip"))
+    return out
+
+
+def windingRows(r):
+    """Paper 004 Fig. 9: the optimal winding angle's trends over the golden-section searches that ran."""
+    opt, unbracketed, tol = {}, [], None
+    for name in r.tasks:
+        if not name.startswith("p004_wind_"):
+            continue
+        sj = r.study(name, "search.json")
+        if sj is None or sj.get("best") is None:
+            continue
+        kn, mut, mun = (float(x) for x in name[len("p004_wind_Kn"):].replace("_mut", " ").replace("_mun", " ").split())
+        opt[(int(kn), mut, mun)] = sj["best"]["values"]["gait.alpha"] * 180 / 3.141592653589793
+        tol = sj.get("tol", tol)
+        if sj.get("bracketed") is False:
+            unbracketed.append(f"K_n {int(kn)} mu_t {mut:g} mu_n {mun:g}")
+    # the mu_t grid: the values searched for every K_n at mu_n 0.8
+    mu_t = sorted(set.intersection(*[{k[1] for k in opt if k[0] == kn and k[2] == 0.8} for kn in P004_WIND_KN]))
+    mu_n = sorted({k[2] for k in opt if k[0] == 1 and k[1] == 0.1})
+    rd = (f"golden-section on alpha_0 in 10-90 deg, tol {tol} rad; paper004_case1.yaml, mu_n 0.8, f_s,n 5 N; "
+          f"mu_t {', '.join(f'{x:g}' for x in mu_t)}; "
+          + (f"not bracketed (optimum at the bracket end): {'; '.join(unbracketed)}" if unbracketed else "all bracketed"))
+    def seq(kn):
+        v = [opt.get((kn, m, 0.8)) for m in mu_t]
+        return None if None in v or len(v) < 2 else v
+    def count(cases):
+        cases = [c for c in cases if c is not None]
+        return (sum(1 for c in cases if c), len(cases)) if cases else None
+    rising = lambda ys: all(b > a for a, b in zip(ys, ys[1:]))
+    falling = lambda ys: all(b < a for a, b in zip(ys, ys[1:]))
+    by_kn = {kn: seq(kn) for kn in P004_WIND_KN}
+    at = lambda kn, m: opt.get((kn, m, 0.8))
+    cols = [[at(kn, m) for kn in P004_WIND_KN] for m in mu_t]
+    cols = [c if None not in c else None for c in cols]
+    out = [
+        row("004", "Fig. 9", "optimal alpha_0 rises with mu_t (one case per K_n)", "cases", "holds",
+            count([None if s is None else rising(s) for s in by_kn.values()]), rd, "004_optimum_trend"),
+        row("004", "Fig. 9", "optimal alpha_0 falls with mu_n (K_n 1, mu_t 0.1, mu_n "
+            f"{', '.join(f'{x:g}' for x in mu_n)})", "cases", "holds",
+            count([None if len(mu_n) < 2 else falling([opt[(1, 0.1, x)] for x in mu_n])]), rd, "004_optimum_trend"),
+        row("004", "Fig. 9", "larger K_n gives a smaller optimal alpha_0 (K_n 1 > 2 > 3, one case per mu_t)", "cases",
+            "holds", count([None if c is None else (c[0] > c[1] > c[2]) for c in cols]), rd, "004_optimum_trend"),
+        row("004", "Fig. 9", "K_n >= 2 changes little: |alpha(3) - alpha(2)| < |alpha(2) - alpha(1)| / 2 "
+            "(one case per mu_t)", "cases", "holds",
+            count([None if c is None else abs(c[2] - c[1]) < 0.5 * abs(c[1] - c[0]) for c in cols]), rd,
+            "004_optimum_trend"),
+    ]
+    for kn, s in by_kn.items():
+        text = None if s is None else ", ".join(f"{v:.1f}" for v in s)
+        out.append(row("004", "Fig. 9", f"optimal alpha_0 at mu_t {', '.join(f'{x:g}' for x in mu_t)}, K_n {kn}", "deg",
+                       "curve only (the figure is lost from the text)", text, rd, "004_optimum_values"))
     return out
 
 

@@ -44,6 +44,10 @@ TOLERANCES = {
     "001_prop": ("all", None, False),
     "002_energy": ("rel", 0.10, False),
     "003_distance": ("rel", 0.25, False),
+    "003_torque": ("rel", 0.25, False),
+    "003_rate": ("rel", 0.25, False),
+    "003_eta_coefficient": ("rel", 0.25, False),
+    "003_eta": ("info", None, False),
     "004_creep": ("sign", None, False),
     "004_slip": ("info", None, False),
 }
@@ -238,7 +242,7 @@ def plan(r, quick):
             r.sweep(f"p001_{m}_{p}", sc, shape + [g], sets + (["run.duration=6"] if quick else []))
     for fr in ("coulomb", "viscous"):
         r.run(f"p002_{fr}", f"paper002_{fr}.yaml", ["run.duration=4"] if quick else [])
-    r.run("p003_locomotion", os.path.join("drafts", "paper003_locomotion.yaml"), ["run.duration=2"] if quick else [])
+    r.run("p003_locomotion", "paper003_locomotion.yaml", ["run.duration=2"] if quick else [])
     for case in ("case1", "case2"):
         for axis, sets in P004_AXES.items():
             for phase in ("paper002", "paper004"):
@@ -334,12 +338,33 @@ def rows(r, test_bin):
             out.append(row("002", f"Table {2 if fr == 'coulomb' else 3}, row 1",
                            f"energy per distance, {fr} friction", "J/m", p, r.metric(f"p002_{fr}", key), reading,
                            "002_energy"))
-    # paper 003 (only if a runnable scenario exists; the muscle bench is not a scenario)
-    d3 = r.metric("p003_locomotion", "com_displacement_m")
-    why = r.failed.get("p003_locomotion", "").split(": error: ")[-1].replace(os.path.dirname(HERE) + os.sep, "")[:160]
+    # paper 003: Fig. 27's distance, and eq 39's efficiency with the mean torque and joint rate behind it
+    p3, sc3 = "p003_locomotion", "experiments/paper003_locomotion.yaml"
+    d3 = r.metric(p3, "com_displacement_m")
     out.append(row("003", "Fig. 27", "distance in 36 s", "mm", 100.0, None if d3 is None else 1000 * d3,
-                   "experiments/drafts/paper003_locomotion.yaml", "003_distance",
-                   note="no runnable scenario yet (" + why + ")"))
+                   f"{sc3}: CoM displacement (the snake moves tail first)", "003_distance"))
+    tau3 = rate3 = eta3 = coef3 = None
+    if d3 is not None:
+        traj = r.trajectory(p3)
+        joints = sorted(int(c.split("_")[2]) for c in traj[0] if c.startswith("muscle_torque_"))
+        # means over joints and output rows of |tau_i| (eq 38, both muscles) and |phi_i'|
+        tau3 = sum(abs(float(x[f"muscle_torque_{j}_Nm"])) for x in traj for j in joints) / (len(traj) * len(joints))
+        rate3 = sum(abs(float(x[f"phi_dot_{j}_rad_per_s"])) for x in traj for j in joints) / (len(traj) * len(joints))
+        s3 = r.summary(p3)
+        Mg = s3["model"]["total_mass_kg"] * s3["model"]["gravity_m_per_s2"]
+        W_R = r.metric(p3, "average_power_W")  # mean of sum_i |tau_i phi_i'|: the muscles' power
+        if W_R:
+            coef3 = Mg / W_R
+            eta3 = Mg * r.metric(p3, "average_speed_m_per_s") / W_R
+    out.append(row("003", "sec. 6.2.3", "mean joint torque |tau_i| (eq 38)", "N m", 0.15, tau3,
+                   f"{sc3}: mean over joints and 100 Hz rows", "003_torque"))
+    out.append(row("003", "sec. 6.2.3", "mean joint rate |phi_i'|", "rad/s", 2.27, rate3,
+                   f"{sc3}: mean over joints and 100 Hz rows", "003_rate"))
+    out.append(row("003", "eq 39", "power efficiency over speed, eta / v = (sum m_i) g / W_R", "s/m", 1.556, coef3,
+                   "W_R = average_power_W, the muscles' mean absolute joint power (paper: 5 x 0.15 N m x 2.27 rad/s)",
+                   "003_eta_coefficient"))
+    out.append(row("003", "eq 39", "power efficiency eta at snakesim's speed", "-", "1.556 v", eta3,
+                   "eta = (sum m_i) g v / W_R, v = average_speed_m_per_s", "003_eta"))
     # paper 004
     for case in ("case1", "case2"):
         for axis in P004_AXES:

@@ -10,6 +10,8 @@
 // model's parameter arrays and rnea's tau are copies (new arrays).
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <filesystem>
 #include <limits>
 #include <cstdio>
 #include <memory>
@@ -34,8 +36,10 @@
 #include "snakesim/metrics/metrics.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/sim/run_scenario.hpp"
+#include "snakesim/studies/search.hpp"
 #include "snakesim/studies/study_table.hpp"
 #include "snakesim/studies/sweep.hpp"
+#include "snakesim/studies/taguchi_study.hpp"
 
 namespace py = pybind11;
 using namespace pybind11::literals;
@@ -263,6 +267,88 @@ py::dict sweepTable(const std::vector<GridAxis>& axes, const std::vector<std::ve
   return d;
 }
 
+// ---- taguchi, search, optimise ----------------------------------------------------
+
+FolderMode folderModeOf(const std::string& mode) {
+  if (mode == "fresh") return FolderMode::Fresh;
+  if (mode == "resume") return FolderMode::Resume;
+  if (mode == "force") return FolderMode::Force;
+  throw py::value_error("folder mode: expected 'fresh', 'resume' or 'force', got '" + mode + "'");
+}
+
+// The metric and direction of search and optimise, checked as the CLI's searchOptions does.
+SearchOptions searchOptionsOf(const std::string& maximise, const std::string& minimise, const py::dict& set,
+                              const std::string& out, const std::string& mode) {
+  if (maximise.empty() == minimise.empty())
+    throw InputError("--maximise", 0, "", "give one of --maximise METRIC or --minimise METRIC");
+  SearchOptions o;
+  o.overrides = overridesOf(set, "--set");
+  o.maximise = !maximise.empty();
+  o.metric = o.maximise ? maximise : minimise;
+  o.out_dir = out;
+  o.folder_mode = folderModeOf(mode);
+  return o;
+}
+
+py::dict searchOutcome(const SearchResult& r) {
+  py::dict d;
+  d["evaluations"] = r.cases.size();
+  d["best"] = r.best;
+  d["resumed"] = r.resumed;
+  d["bracketed"] = r.bracketed;
+  d["stop_reason"] = r.stop_reason;
+  return d;
+}
+
+// ---- the fast call path of the engine's per-step functions ------------------------
+//
+// pybind11's dispatcher (overload resolution, a type caster per argument,
+// keyword handling) costs about 0.2-0.3 us a call, as much as a tenth of an
+// ABA pass on 16 links. aba and forward_kinematics are therefore plain
+// CPython vectorcall functions: two positional arguments of exactly the
+// Model and Data types take the C++ pointers straight from the pybind11
+// instances; anything else (keywords, subclasses, wrong types, a Data of
+// another model) goes to the pybind11 binding (kept as _aba, _forward_kinematics),
+// which checks and raises as before. Nothing is copied or allocated either way.
+PyTypeObject* g_model_type = nullptr;
+PyTypeObject* g_data_type = nullptr;
+
+template <class T>
+T* exactInstance(PyObject* obj, PyTypeObject* type) {
+  if (Py_TYPE(obj) != type) return nullptr;
+  auto* inst = reinterpret_cast<py::detail::instance*>(obj);
+  return static_cast<T*>(inst->get_value_and_holder().value_ptr());
+}
+
+using EngineCall = void (*)(const Model&, Data&);
+struct FastEngineFunction {
+  EngineCall call;
+  PyObject* checked;  // the pybind11 binding (a new reference, kept for the interpreter's life)
+};
+FastEngineFunction g_fast_aba{}, g_fast_fk{};
+
+PyObject* fastEngineCall(const FastEngineFunction& f, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  if (nargs == 2 && kwnames == nullptr) {
+    const Model* mo = exactInstance<Model>(args[0], g_model_type);
+    Data* d = exactInstance<Data>(args[1], g_data_type);
+    if (mo && d && d->q.size() == mo->nv && static_cast<int>(d->X_world.size()) == mo->nbody) {
+      f.call(*mo, *d);  // noexcept in practice: the sizes are checked, nothing allocates
+      Py_RETURN_NONE;
+    }
+  }
+  return PyObject_Vectorcall(f.checked, args, static_cast<size_t>(nargs), kwnames);
+}
+
+PyObject* fastAba(PyObject*, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  return fastEngineCall(g_fast_aba, args, nargs, kwnames);
+}
+PyObject* fastForwardKinematics(PyObject*, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  return fastEngineCall(g_fast_fk, args, nargs, kwnames);
+}
+
+void abaCall(const Model& mo, Data& d) { aba(mo, d); }
+void forwardKinematicsCall(const Model& mo, Data& d) { forwardKinematics(mo, d); }
+
 }  // namespace
 
 PYBIND11_MODULE(_snakesim, m) {
@@ -413,6 +499,92 @@ PYBIND11_MODULE(_snakesim, m) {
       },
       py::arg("scenario"), py::arg("grid"), py::arg("set"), py::arg("jobs"));
 
+  m.def(
+      "_taguchi",
+      [](const std::string& path, const std::vector<std::string>& factors, const std::string& response,
+         const std::string& goal, std::optional<double> target, const std::string& array, const py::dict& set,
+         int jobs, const std::string& out, const std::string& mode) {
+        if (jobs < 0) throw py::value_error("jobs: expected an int >= 0 (0 = all cores), got " + std::to_string(jobs));
+        if (goal != "smaller" && goal != "larger" && goal != "nominal")
+          throw py::value_error("goal: expected 'smaller', 'larger' or 'nominal', got '" + goal + "'");
+        TaguchiOptions opt;
+        opt.overrides = overridesOf(set, "--set");
+        for (const auto& f : factors) opt.factors.push_back(parseFactor(f));
+        opt.response = response;
+        opt.goal = goal == "larger" ? SnGoal::Larger : goal == "nominal" ? SnGoal::Nominal : SnGoal::Smaller;
+        opt.target = target;
+        opt.array = array;
+        opt.out_dir = out;
+        opt.jobs = jobs;
+        opt.folder_mode = folderModeOf(mode);
+        TaguchiResult res;
+        {
+          py::gil_scoped_release release;
+          res = runTaguchi(path, opt);
+        }
+        py::dict d;
+        d["analysed"] = res.analysed;
+        d["analysis_note"] = res.analysis_note;
+        d["completed"] = res.run.completed;
+        d["failed"] = res.run.failed;
+        d["resumed"] = res.run.resumed;
+        d["confirmation_completed"] = res.confirmation.completed;
+        d["confirmation_failure"] = res.confirmation.failure;
+        return d;
+      },
+      py::arg("path"), py::arg("factors"), py::arg("response"), py::arg("goal"), py::arg("target"),
+      py::arg("array"), py::arg("set"), py::arg("jobs"), py::arg("out"), py::arg("mode"));
+  m.def(
+      "_search",
+      [](const std::string& path, const std::string& key, double lo, double hi, double tol, const std::string& maximise,
+         const std::string& minimise, const py::dict& set, const std::string& out, const std::string& mode) {
+        SearchOptions o = searchOptionsOf(maximise, minimise, set, out, mode);
+        o.key = parseOverride(key + "=0", "--key").key;
+        if (!std::isfinite(lo) || !std::isfinite(hi))
+          throw InputError("--bracket", 0, "", "expected a,b (two numbers); got '" + formatNumber(lo) + "," +
+                                                   formatNumber(hi) + "'");
+        o.bracket_lo = lo;
+        o.bracket_hi = hi;
+        o.tol = tol;
+        SearchResult res;
+        {
+          py::gil_scoped_release release;
+          res = runGoldenSectionSearch(path, o);
+        }
+        if (!res.bracketed)
+          // the CLI's message (exit 2 there): the files are written
+          throw InputError("--bracket", 0, "",
+                           formatNumber(lo) + "," + formatNumber(hi) + " does not bracket an interior " +
+                               (o.maximise ? "maximum" : "minimum") + " of " + o.metric +
+                               ": neither interior point beats both ends (the 4 evaluations are in " +
+                               (std::filesystem::path(out) / "runs.csv").string() + "); widen or move the bracket");
+        return searchOutcome(res);
+      },
+      py::arg("path"), py::arg("key"), py::arg("lo"), py::arg("hi"), py::arg("tol"), py::arg("maximise"),
+      py::arg("minimise"), py::arg("set"), py::arg("out"), py::arg("mode"));
+  m.def(
+      "_optimise",
+      [](const std::string& path, const std::vector<std::string>& keys, const std::string& method,
+         const std::vector<std::string>& constraints, int budget, unsigned long seed, const std::string& maximise,
+         const std::string& minimise, const py::dict& set, const std::string& out, const std::string& mode) {
+        SearchOptions o = searchOptionsOf(maximise, minimise, set, out, mode);
+        const auto mth = optimiseMethodByName(method);
+        if (!mth) throw InputError("--method", 0, method, "unknown method; one of bobyqa, neldermead, cobyla, crs2, isres");
+        o.method = *mth;
+        for (const auto& k : keys) o.keys.push_back(parseKeyBounds(k));
+        for (const auto& c : constraints) o.constraints.push_back(parseConstraint(c));
+        o.budget = budget;
+        o.seed = seed;
+        SearchResult res;
+        {
+          py::gil_scoped_release release;
+          res = runOptimisation(path, o);
+        }
+        return searchOutcome(res);
+      },
+      py::arg("path"), py::arg("keys"), py::arg("method"), py::arg("constraints"), py::arg("budget"), py::arg("seed"),
+      py::arg("maximise"), py::arg("minimise"), py::arg("set"), py::arg("out"), py::arg("mode"));
+
   m.def("_keys", [] {
     py::list out;
     for (const KeyRow& r : scenarioKeys()) {
@@ -545,26 +717,50 @@ PYBIND11_MODULE(_snakesim, m) {
       "integrator of makeIntegrator, one per System). Returns the simulated time advanced (s). A fixed-step method "
       "takes dt exactly. The GIL is released when steps > 1. Allocates nothing.");
 
+  static const char* const kFkDoc =
+      "forward_kinematics(model, data)\n--\n\nPosition and velocity stage from data.q, data.v: body poses and "
+      "twists. O(nbody). Needed before aba, rnea, crba. Writes into data; allocates nothing; the GIL is kept (a call "
+      "takes about a microsecond).";
+  static const char* const kAbaDoc =
+      "aba(model, data)\n--\n\nForward dynamics by the articulated-body algorithm, O(nbody) (paper 003 eqs "
+      "26-33): accelerations (m/s^2, rad/s^2) from tau = data.qfrc_actuator + data.qfrc_passive (N m) at data.q, "
+      "data.v. Needs forward_kinematics. Writes data.qacc in place; returns None (read data.qacc, a view: returning "
+      "a new view each call would cost about 1 us). Allocates nothing; the GIL is kept (a call takes about 2 us).";
   m.def(
       "forward_kinematics",
       [](const Model& mo, Data& d) {
         checkData(mo, d);
         forwardKinematics(mo, d);
       },
-      py::arg("model"), py::arg("data"),
-      "forward_kinematics(model, data)\n\nPosition and velocity stage from data.q, data.v: body poses and twists. "
-      "O(nbody). Needed before aba, rnea, crba.");
+      py::arg("model"), py::arg("data"), kFkDoc);
   m.def(
       "aba",
       [](const Model& mo, Data& d) {
         checkData(mo, d);
         aba(mo, d);
       },
-      py::arg("model"), py::arg("data"),
-      "aba(model, data)\n\nForward dynamics by the articulated-body algorithm, O(nbody) (paper 003 eqs "
-      "26-33): accelerations (m/s^2, rad/s^2) from tau = data.qfrc_actuator + data.qfrc_passive (N m) at data.q, "
-      "data.v. Needs forward_kinematics. Writes data.qacc; returns None (read data.qacc, a view: returning a new view "
-      "each call would cost about 1 us).");
+      py::arg("model"), py::arg("data"), kAbaDoc);
+  {
+    // the fast call path (see fastEngineCall): plain vectorcall functions named aba and forward_kinematics
+    g_model_type = reinterpret_cast<PyTypeObject*>(py::type::of<Model>().ptr());
+    g_data_type = reinterpret_cast<PyTypeObject*>(py::type::of<Data>().ptr());
+    // the pybind11 bindings just defined (named aba and forward_kinematics, so their errors say so) become the
+    // checked path, kept as _aba and _forward_kinematics
+    m.attr("_aba") = m.attr("aba");
+    m.attr("_forward_kinematics") = m.attr("forward_kinematics");
+    g_fast_aba = {&abaCall, m.attr("_aba").release().ptr()};
+    g_fast_fk = {&forwardKinematicsCall, m.attr("_forward_kinematics").release().ptr()};
+    // static storage: the method definitions live as long as the functions made from them
+    static PyMethodDef aba_def{"aba", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&fastAba)),
+                               METH_FASTCALL | METH_KEYWORDS, kAbaDoc};
+    static PyMethodDef fk_def{"forward_kinematics",
+                              reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&fastForwardKinematics)),
+                              METH_FASTCALL | METH_KEYWORDS, kFkDoc};
+    py::object module_name = m.attr("__name__");
+    m.attr("aba") = py::reinterpret_steal<py::object>(PyCFunction_NewEx(&aba_def, nullptr, module_name.ptr()));
+    m.attr("forward_kinematics") =
+        py::reinterpret_steal<py::object>(PyCFunction_NewEx(&fk_def, nullptr, module_name.ptr()));
+  }
   m.def(
       "rnea",
       [](const Model& mo, Data& d, const py::handle& qacc) {

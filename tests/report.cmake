@@ -52,3 +52,6 @@ snakesim_report_test(report_sweep_grid sweep_report_test.mjs 600
 snakesim_report_test(report_variants fixture_report_test.mjs 900 --group variants)
 # A 60 s run stored at 1e-4 s: report under 20 MB, peaks kept, first-frame time printed.
 snakesim_report_test(report_large fixture_report_test.mjs 900 --group large)
+# A muscle run (paper 003): every muscle drawn between its attachment points, coloured by pressure.
+snakesim_report_test(report_muscle muscle_report_test.mjs 600
+  --name muscle -- run experiments/paper003_locomotion.yaml --set run.duration=3 --report)

@@ -21,6 +21,25 @@ const TERRAIN_STROKE = '#6d5d45';
 const MAX_PLAUSIBLE_SPEED = 100;
 /// Link width as a fraction of the mean link length, when the model has none.
 const DEFAULT_WIDTH_RATIO = 0.35;
+/// Colour ramp of drawn lines (muscles) from the low end of their value
+/// range (vented) to the high end (supply pressure): blue, pale yellow, red.
+export const LINE_RAMP = [[0x45, 0x75, 0xb4], [0xfe, 0xe0, 0x90], [0xd7, 0x30, 0x27]];
+const LINE_OUTLINE = '#1d2b3a';
+
+/// Colour of fraction u (clamped to [0, 1]) along LINE_RAMP, as [r, g, b].
+export function rampColor(u) {
+  const x = Math.min(Math.max(Number.isFinite(u) ? u : 0, 0), 1) * (LINE_RAMP.length - 1);
+  const k = Math.min(Math.floor(x), LINE_RAMP.length - 2);
+  const f = x - k;
+  return LINE_RAMP[k].map((a, c) => Math.round(a + f * (LINE_RAMP[k + 1][c] - a)));
+}
+
+/// A value with its column's unit, in kPa for pressures in Pa.
+function valueLabel(v, column) {
+  if (/_Pa$/.test(column)) return `${fmt(v / 1000, 3)} kPa`;
+  const m = /_([A-Za-z]+)$/.exec(column);
+  return `${fmt(v, 3)}${m ? ` ${m[1]}` : ''}`;
+}
 
 function wrapAngle(a) {
   return a - 2 * Math.PI * Math.round(a / (2 * Math.PI));
@@ -41,7 +60,8 @@ function lengthLabel(m) {
 
 export class SnakeView {
   /// anim: {time: Float64Array, cols: {name: Float64Array}}; model: {links,
-  /// lengths, width, plane}; extras: {terrain, current}; onTime(t) is called
+  /// lengths, width, plane}; extras: {terrain, current, lines (summary.json's
+  /// drawn_lines: muscles)}; onTime(t) is called
   /// whenever the shown time changes.
   constructor(parent, anim, model, extras, onTime) {
     this.anim = anim;
@@ -64,6 +84,8 @@ export class SnakeView {
     this.phi = [];
     for (let i = 1; i <= this.nj; i++) this.phi.push(anim.cols[`phi_${i}_rad`] || null);
     this.contacts = this.findContacts();
+    this.lines = this.findLines();
+    this.showLines = true;
     this.precompute();
     // Follow the snake by default when it travels far beyond its own length.
     const [x0, x1, y0, y1] = this.bounds;
@@ -85,6 +107,41 @@ export class SnakeView {
       found.push({x: c[name], y: c[`contact_${k}_y_m`], fx: c[`contact_${k}_fx_N`] || null, fy: c[`contact_${k}_fy_N`] || null});
     }
     return found;
+  }
+
+  /// Lines to draw between links (summary.json drawn_lines, links 1-based),
+  /// each with its colour column when the trajectory has it.
+  findLines() {
+    const found = [];
+    const src = Array.isArray(this.extras.lines) ? this.extras.lines : [];
+    const nl = this.model.lengths.length;
+    for (const l of src) {
+      if (!l || !Array.isArray(l.point_a_m) || !Array.isArray(l.point_b_m)) continue;
+      const a = Number(l.link_a) - 1;
+      const b = Number(l.link_b) - 1;
+      if (!(a >= 0 && a < nl && b >= 0 && b < nl)) continue;
+      const range = Array.isArray(l.value_range) ? l.value_range.map(Number) : [0, 1];
+      found.push({name: String(l.name || ''), a, b, pa: l.point_a_m.map(Number), pb: l.point_b_m.map(Number),
+        column: String(l.value_column || ''), values: this.anim.cols[l.value_column] || null,
+        label: String(l.value_label || l.value_column || ''), lo: range[0], hi: range[1]});
+    }
+    return found;
+  }
+
+  /// Frames (origin and heading) of every link of a pose, as points() walks them.
+  linkFrames(pose) {
+    const L = this.model.lengths;
+    const frames = [];
+    let x = pose.x;
+    let y = pose.y;
+    let th = pose.heading;
+    for (let k = 0; k < L.length; k++) {
+      frames.push([x, y, th]);
+      x += L[k] * Math.cos(th);
+      y += L[k] * Math.sin(th);
+      if (k < pose.phi.length) th += pose.phi[k];
+    }
+    return frames;
   }
 
   /// Pose at time t, interpolated between frames: {x, y, heading, phi[]}.
@@ -266,12 +323,14 @@ export class SnakeView {
         el('button', {type: 'button', title: 'Reset zoom and pan (or double-click)', onclick: () => this.resetCamera()}, 'reset camera'),
         check('trails', true, (v) => { this.showTrails = v; this.draw(); }, 'show-trails'),
         this.contacts.length ? check('contact forces', true, (v) => { this.showForces = v; this.draw(); }, 'show-forces') : null,
+        this.lines.length ? check('muscles', true, (v) => { this.showLines = v; this.draw(); }, 'show-lines') : null,
         check('loop', false, (v) => { this.loop = v; }, 'loop')));
     const legend = el('div', {class: 'anim-legend'}, this.viewLabel,
       el('span', null, el('i', {class: 'key', style: `--c:${HEAD_TRAIL}`}), 'head trail'),
       el('span', null, el('i', {class: 'key', style: `--c:${COM_TRAIL}`}), 'CoM trail'),
       el('span', null, el('i', {class: 'key dot', style: `--c:${HEAD_COLOR}`}), 'head link'),
       this.contacts.length ? el('span', null, el('i', {class: 'key', style: `--c:${FORCE_COLOR}`}), 'contact force') : null,
+      this.lineLegend(),
       el('span', {class: 'hint'}, 'wheel: zoom · drag: pan · double-click: reset · space: play'));
     this.root.append(stage, controls, legend);
     parent.append(this.root);
@@ -281,6 +340,21 @@ export class SnakeView {
       this.draw();
     });
     this.updateTimeLabel();
+  }
+
+  /// Legend of the drawn lines' colour: one ramp per (what, range).
+  lineLegend() {
+    if (!this.lines.length) return null;
+    const seen = new Map();
+    for (const l of this.lines) {
+      const key = `${l.label}|${l.lo}|${l.hi}`;
+      if (!seen.has(key)) seen.set(key, l);
+    }
+    const css = `linear-gradient(to right, ${LINE_RAMP.map((c) => `rgb(${c.join(',')})`).join(', ')})`;
+    return el('span', {class: 'line-legend', id: 'line-legend'}, ...[...seen.values()].map((l) =>
+      el('span', {class: 'line-legend-item'}, `muscle ${l.label} `, valueLabel(l.lo, l.column),
+        el('i', {class: 'key ramp', style: `background:${css}`}), valueLabel(l.hi, l.column),
+        l.lo === 0 ? ' (vented to supply)' : '')));
   }
 
   installEvents() {
@@ -462,6 +536,8 @@ export class SnakeView {
     if (this.extras.terrain) this.drawTerrain(ctx);
     if (this.showTrails) this.drawTrails(ctx, pose);
     this.drawSnake(ctx, pts);
+    this.drawnLines = [];
+    if (this.showLines && this.lines.length) this.drawLines(ctx, pose);
     this.drawCom(ctx, com);
     if (this.showForces && this.contacts.length) this.drawContacts(ctx, pose);
     this.drawScaleBar(ctx, W, H);
@@ -598,6 +674,47 @@ export class SnakeView {
     ctx.beginPath();
     ctx.arc(hx, hy, Math.max(wpx * 0.22, 1.5), 0, 2 * Math.PI);
     ctx.fill();
+    ctx.lineCap = 'butt';
+  }
+
+  /// The lines between links (muscles), each coloured by its value at the
+  /// pose along LINE_RAMP; what was drawn is kept in this.drawnLines (screen
+  /// end points in CSS px, value, colour) for tests.
+  drawLines(ctx, pose) {
+    const frames = this.linkFrames(pose);
+    const {i, j, f} = pose;
+    const wpx = Math.max(Math.min(0.3 * this.linkWidth * this.camera.scale, 6), 3);
+    ctx.lineCap = 'round';
+    for (const l of this.lines) {
+      const world = (k, p) => {
+        const [x, y, th] = frames[k];
+        const c = Math.cos(th);
+        const s = Math.sin(th);
+        return [x + c * p[0] - s * p[1], y + s * p[0] + c * p[1]];
+      };
+      const A = world(l.a, l.pa);
+      const B = world(l.b, l.pb);
+      if (![...A, ...B].every(Number.isFinite)) continue;
+      const v = l.values ? l.values[i] + f * (l.values[j] - l.values[i]) : NaN;
+      const u = l.hi > l.lo ? (v - l.lo) / (l.hi - l.lo) : 0;
+      const rgb = rampColor(u);
+      const [x0, y0] = this.worldToScreen(A[0], A[1]);
+      const [x1, y1] = this.worldToScreen(B[0], B[1]);
+      ctx.strokeStyle = LINE_OUTLINE;
+      ctx.lineWidth = wpx + 2;
+      ctx.beginPath();
+      ctx.moveTo(x0, y0);
+      ctx.lineTo(x1, y1);
+      ctx.stroke();
+      ctx.strokeStyle = `rgb(${rgb.join(',')})`;
+      ctx.lineWidth = wpx;
+      ctx.beginPath();
+      ctx.moveTo(x0, y0);
+      ctx.lineTo(x1, y1);
+      ctx.stroke();
+      this.drawnLines.push({name: l.name, column: l.column, value: v, fraction: u, rgb, width: wpx,
+        screen: [x0, y0, x1, y1], world: [...A, ...B]});
+    }
     ctx.lineCap = 'butt';
   }
 

@@ -104,6 +104,7 @@ export function buildRunPage(root, data, api) {
   const extras = {
     terrain: summary.terrain && Array.isArray(summary.terrain.polygons) ? summary.terrain.polygons : null,
     current: summary.environment && Array.isArray(summary.environment.current_m_per_s) ? summary.environment.current_m_per_s.map(Number) : null,
+    lines: Array.isArray(summary.drawn_lines) ? summary.drawn_lines : null,
   };
   const plots = [];
   let visiblePlots = new Set();

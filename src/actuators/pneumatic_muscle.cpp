@@ -394,6 +394,25 @@ void PneumaticMuscles::apply(const Model& model, Data& data, int act_offset) con
   data.act_dot[w + 2] = stop_rate;
 }
 
+std::vector<DrawnLine> PneumaticMuscles::drawnLines(const Model& model) const {
+  std::vector<DrawnLine> lines;
+  for (int j = 0; j < njoint_; ++j)
+    for (MuscleSide side : {MuscleSide::kLeft, MuscleSide::kRight}) {
+      const char* s = side == MuscleSide::kLeft ? "L" : "R";
+      DrawnLine l;
+      l.name = fmt::format("muscle {} {}", j + 1, s);
+      l.link_a = j;
+      l.link_b = j + 1;
+      attachmentPoints(model.link_length[j], side, l.point_a, l.point_b);
+      l.value_column = fmt::format("pressure_{}_{}_Pa", j + 1, s);
+      l.value_label = "pressure";
+      l.value_min = 0.0;  // vented
+      l.value_max = p_.supply_pressure;
+      lines.push_back(std::move(l));
+    }
+  return lines;
+}
+
 void PneumaticMuscles::outputColumns(const Model& /*model*/, std::vector<std::string>& names) const {
   for (int j = 1; j <= njoint_; ++j)
     for (const char* side : {"L", "R"}) {

@@ -405,7 +405,9 @@ std::vector<int> indexedColumns(const std::vector<std::string>& names, const std
 
 /// The JSON text of the "trajectory" entry of a run page, from trajectory.csv
 /// (read twice, in blocks: once to count rows, once to digest them).
-std::string trajectoryJson(const fs::path& csv_path, long expected_rows) {
+/// extra_anim: further columns the animation needs (the colour columns of
+/// summary.json's drawn_lines).
+std::string trajectoryJson(const fs::path& csv_path, long expected_rows, const std::vector<std::string>& extra_anim) {
   // First pass: header, number of rows, first and last row; a file that was
   // cut short (a row with too few fields, no newline at the end, fewer rows
   // than summary.json counts) is refused: TruncatedFile.
@@ -473,7 +475,8 @@ std::string trajectoryJson(const fs::path& csv_path, long expected_rows) {
     if (static_cast<int>(c) == c_time || n == "base_x_m" || n == "base_y_m" || n == "base_heading_rad" ||
         n == "com_x_m" || n == "com_y_m" ||
         (startsWith(n, "phi_") && !startsWith(n, "phi_dot_") && !startsWith(n, "phi_ref_")) ||
-        std::regex_match(n, kContactPoint)) {
+        std::regex_match(n, kContactPoint) ||
+        std::find(extra_anim.begin(), extra_anim.end(), n) != extra_anim.end()) {
       anim_names.push_back(n);
       anim_cols.push_back(static_cast<int>(c));
     }
@@ -641,8 +644,14 @@ void writeRunReport(const std::string& dir) {
   } else {
     const auto it = summary.find("trajectory_rows");
     const long expected_rows = it != summary.end() && it->is_number_integer() ? it->get<long>() : -1;
+    // the colour columns of the lines the animation draws (muscles: pressures)
+    std::vector<std::string> extra_anim;
+    if (const auto dl = summary.find("drawn_lines"); dl != summary.end() && dl->is_array())
+      for (const auto& l : *dl)
+        if (l.is_object() && l.contains("value_column") && l["value_column"].is_string())
+          extra_anim.push_back(l["value_column"].get<std::string>());
     try {
-      trajectory = trajectoryJson(csv_path, expected_rows);
+      trajectory = trajectoryJson(csv_path, expected_rows, extra_anim);
     } catch (const TruncatedFile&) {
       throw;  // refused: exit 2 (bad input), not a page without plots
     } catch (const std::exception& e) {

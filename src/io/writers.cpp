@@ -214,6 +214,20 @@ ojson summaryJson(const Scenario& scenario, const System& system, const RunResul
       polys.push_back(poly);
     }
   j["terrain"] = {{"polygons", polys}};
+  // lines the force elements draw (muscles), for the report's animation; links 1-based as in the columns
+  ojson drawn = ojson::array();
+  for (const auto& e : system.elements())
+    for (const DrawnLine& l : e->drawnLines(model))
+      drawn.push_back({{"element", e->name()},
+                       {"name", l.name},
+                       {"link_a", l.link_a + 1},
+                       {"point_a_m", {l.point_a.x(), l.point_a.y()}},
+                       {"link_b", l.link_b + 1},
+                       {"point_b_m", {l.point_b.x(), l.point_b.y()}},
+                       {"value_column", l.value_column},
+                       {"value_label", l.value_label},
+                       {"value_range", {l.value_min, l.value_max}}});
+  if (!drawn.empty()) j["drawn_lines"] = drawn;
   ojson integ = {{"method", integratorName(scenario.integrator.type)},
                  {"dt_s", scenario.integrator.dt},
                  {"steps", result.steps},

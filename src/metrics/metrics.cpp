@@ -15,16 +15,27 @@ Vec2 tailToHead(const Model& model, const Data& data) {
   return d.norm() > 0.0 ? Vec2(d / d.norm()) : Vec2(Vec2::UnitX());
 }
 
-LocomotionSample locomotionSample(const Model& model, const Data& data) {
+LocomotionSample locomotionSample(const Model& model, const Data& data) { return locomotionSample(model, data, {}); }
+
+LocomotionSample locomotionSample(const Model& model, const Data& data, std::span<const JointActuatorRef> actuators) {
   LocomotionSample s;
   s.com = centerOfMass(model, data);
   for (int j = 0; j < model.njoint(); ++j) {
     // the actuator's own dof: the rotor of a series elastic actuator, else the joint
     const int d = model.actuatorDof(j);
-    const double tau = data.qfrc_actuator[d];
+    double tau = data.qfrc_actuator[d];
+    double power = tau * data.v[d];
+    if (!actuators.empty()) {
+      // actuator force elements (muscles) act about the joint itself:
+      // power tau_m phi_i' (paper 003: eq 38's moment times the joint rate = sum F (-d'))
+      double tau_m = 0.0;
+      for (const JointActuatorRef& a : actuators) tau_m += a.element->actuatorTorque(model, data, a.act_offset, j);
+      tau += tau_m;
+      power += tau_m * data.v[model.joint_dof[j]];
+    }
     // paper 001 eq 27 integrand |u_i phi_i'|, and the net power u_i phi_i'
-    s.power_abs += std::abs(tau * data.v[d]);
-    s.power_net += tau * data.v[d];
+    s.power_abs += std::abs(power);
+    s.power_net += power;
     // paper 002 eq 14 as printed: tau_i times the absolute rate of link i (signed)
     s.power_printed += tau * data.V[model.link_body[j]][0];
     // paper 004 eq 13: square-sum of torques

@@ -21,6 +21,7 @@ System::System(Model model, std::vector<std::unique_ptr<ForceElement>> elements,
   int na = 0;
   for (const auto& e : elements_) {
     act_offset_.push_back(na);
+    if (e->actuatesJoints()) joint_actuators_.push_back({e.get(), na});
     na += e->numStates(model_);
   }
   // the gait, then the controller that runs with it (its entry's rule first)
@@ -127,10 +128,15 @@ void System::appendRow(const Data& data, const Vec2& forward, std::vector<double
   // a series elastic actuator, else the joint)
   for (int j = 0; j < m.njoint(); ++j) out.push_back(data.qfrc_actuator[m.actuatorDof(j)]);
   for (int j = 0; j < m.njoint(); ++j) out.push_back(data.ref.phi[j]);
+  // with the joint actuators' power (muscles) when there are any: the metrics' integrand
   double p = 0.0;
-  for (int j = 0; j < m.njoint(); ++j) {
-    const int d = m.actuatorDof(j);
-    p += std::abs(data.qfrc_actuator[d] * data.v[d]);
+  if (joint_actuators_.empty()) {
+    for (int j = 0; j < m.njoint(); ++j) {
+      const int d = m.actuatorDof(j);
+      p += std::abs(data.qfrc_actuator[d] * data.v[d]);
+    }
+  } else {
+    p = locomotionSample(m, data, joint_actuators_).power_abs;
   }
   out.push_back(p);
   out.push_back(kineticEnergy(m, data));

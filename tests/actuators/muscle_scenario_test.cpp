@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -220,3 +221,59 @@ TEST(MuscleScenario, KeysAreListed) {
 
 }  // namespace
 }  // namespace snakesim
+
+// Muscle runs' metrics count the muscles' mechanical power (eq 38's moment
+// times the joint rate = sum F (-d') per joint): energy_abs_J is the integral
+// of sum_i |tau_i phi_i'| that the element integrates itself (muscle_work_abs_J,
+// an RK4 state, against the metrics' trapezoidal rule on the same steps), and
+// the integral of sum_i |sum_sides F (-dL/dt)| computed here from the
+// trajectory's forces and lengths alone (central differences at 1 kHz).
+TEST(MuscleScenario, MetricsCountTheMusclesPower) {
+  // trapezoidal rule on 2e-4 s steps against the RK4 state: same integrand
+  constexpr double kStateTolRel = 1e-3;
+  // finite differences and trapezoids at the 1 ms output rows (joints hit the end stops)
+  constexpr double kTrajectoryTolRel = 0.02;
+  constexpr double kRun_s = 3.0;
+  const Scenario sc = parseScenario(experiment("paper003_locomotion.yaml"), kFile,
+                                    {parseOverride("run.duration=" + std::to_string(kRun_s)),
+                                     parseOverride("output.rate=1000")});
+  const auto system = buildSystem(sc);
+  Data data = initialData(sc, *system);
+  const RunResult rr = runScenario(sc, *system, data, {});
+  ASSERT_TRUE(rr.completed) << rr.failure;
+  const Table& T = rr.trajectory;
+  const size_t last = T.rows() - 1;
+  const double work_abs = T.at(last, T.column("muscle_work_abs_J"));
+  const double work_net = T.at(last, T.column("muscle_work_J"));
+  ASSERT_GT(work_abs, 0.0);
+  EXPECT_NEAR(rr.metrics.energy_abs_J, work_abs, kStateTolRel * work_abs);
+  EXPECT_NEAR(rr.metrics.energy_net_J, work_net, kStateTolRel * work_abs);
+  EXPECT_NEAR(rr.metrics.average_power_W, rr.metrics.energy_abs_J / rr.metrics.duration_s, 1e-12);
+  EXPECT_GT(rr.metrics.mean_square_torque_N2m2, 0.0);
+  // the trajectory's power column is the same integrand
+  const int c_power = T.column("power_abs_W");
+  ASSERT_GE(c_power, 0);
+  // independent: sum_i |sum_sides F (-dL/dt)| from the force and length columns
+  const int c_t = T.column("time_s");
+  std::vector<double> power(T.rows(), 0.0);
+  for (size_t k = 1; k + 1 < T.rows(); ++k) {
+    const double dt = T.at(k + 1, c_t) - T.at(k - 1, c_t);
+    for (int j = 1; j <= kJoints; ++j) {
+      double p = 0.0;
+      for (const char* side : {"L", "R"}) {
+        const std::string s = std::to_string(j) + "_" + side;
+        const int cf = T.column("muscle_force_" + s + "_N"), cl = T.column("muscle_length_" + s + "_m");
+        p -= T.at(k, cf) * (T.at(k + 1, cl) - T.at(k - 1, cl)) / dt;
+      }
+      power[k] += std::abs(p);
+    }
+  }
+  double energy = 0.0, energy_column = 0.0;
+  for (size_t k = 1; k < T.rows(); ++k) {
+    const double h = T.at(k, c_t) - T.at(k - 1, c_t);
+    energy += 0.5 * h * (power[k] + power[k - 1]);
+    energy_column += 0.5 * h * (T.at(k, c_power) + T.at(k - 1, c_power));
+  }
+  EXPECT_NEAR(rr.metrics.energy_abs_J, energy, kTrajectoryTolRel * energy);
+  EXPECT_NEAR(rr.metrics.energy_abs_J, energy_column, kTrajectoryTolRel * energy);
+}

@@ -215,6 +215,15 @@ class PneumaticMuscles final : public ForceElement {
   /// then muscle_work_J, muscle_work_abs_J, stop_work_J.
   void outputColumns(const Model& model, std::vector<std::string>& names) const override;
   void outputValues(const Model& model, const Data& data, int act_offset, std::vector<double>& out) const override;
+  /// The muscles are the joints' actuators: actuatorTorque is jointTorque
+  /// (eq 38 over the pair), so the metrics' power is sum F (-d') per joint.
+  bool actuatesJoints() const override { return true; }
+  /// Every muscle as the line between its attachment points, coloured by
+  /// its pressure column from vented (0 Pa) to supply pressure.
+  std::vector<DrawnLine> drawnLines(const Model& model) const override;
+  double actuatorTorque(const Model& model, const Data& data, int act_offset, int joint) const override {
+    return jointTorque(model, data, joint, act_offset);
+  }
 
   const PneumaticMuscleParams& params() const { return p_; }
   /// Commanded pressure (Pa) of the muscle on `side` of joint j at time t.

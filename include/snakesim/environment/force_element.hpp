@@ -10,6 +10,21 @@
 
 namespace snakesim {
 
+/// A straight element between two links (a muscle, a cable) that a viewer
+/// draws: the line between two attachment points, coloured by a trajectory
+/// column (the report's animation reads these from summary.json).
+struct DrawnLine {
+  std::string name;           ///< e.g. "muscle 1 L"
+  int link_a = 0;             ///< 0-based link index of the first attachment
+  Vec2 point_a = Vec2::Zero();  ///< in link_a's frame (m)
+  int link_b = 0;             ///< 0-based link index of the second attachment
+  Vec2 point_b = Vec2::Zero();  ///< in link_b's frame (m)
+  std::string value_column;   ///< trajectory column that colours it, e.g. "pressure_1_L_Pa"
+  std::string value_label;    ///< what it is, e.g. "pressure"
+  double value_min = 0.0;     ///< colour scale, low end (the column's unit)
+  double value_max = 1.0;     ///< colour scale, high end
+};
+
 class ForceElement {
  public:
   virtual ~ForceElement() = default;
@@ -35,6 +50,20 @@ class ForceElement {
   /// Channel `channel` of sensor `sensor` (an index into sensors()) at data's
   /// state. Allocates nothing.
   virtual double sensorValue(const Model& /*model*/, const Data& /*data*/, int /*sensor*/, int /*channel*/) const {
+    return 0.0;
+  }
+  /// True when the element is a joint actuator (muscles): the metrics count
+  /// its actuatorTorque() as actuator torque and work (power, energy, mean
+  /// square torque) beside the controller's data.qfrc_actuator.
+  /// The lines a viewer draws for this element (empty: none).
+  virtual std::vector<DrawnLine> drawnLines(const Model& /*model*/) const { return {}; }
+  virtual bool actuatesJoints() const { return false; }
+  /// Moment (N m, in the sense of joint `joint`'s angle, 0-based) that the
+  /// element's actuators exert about that joint at data's state (forward()
+  /// evaluated there); its power is this times the joint rate. 0 unless
+  /// actuatesJoints(). Allocates nothing.
+  virtual double actuatorTorque(const Model& /*model*/, const Data& /*data*/, int /*act_offset*/,
+                                int /*joint*/) const {
     return 0.0;
   }
 };

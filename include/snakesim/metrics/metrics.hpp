@@ -5,10 +5,12 @@
 /// system: the multibody sample comes from (model, data), the
 /// control-oriented model makes its own.
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "snakesim/environment/force_element.hpp"
 #include "snakesim/model/data.hpp"
 
 namespace snakesim {
@@ -72,6 +74,20 @@ struct LocomotionSample {
 /// forward(): qfrc_actuator holds the torques). Actuator power on the dof
 /// each actuator drives (the rotor of a series elastic actuator, else the joint).
 LocomotionSample locomotionSample(const Model& model, const Data& data);
+
+/// A force element that actuates the joints (ForceElement::actuatesJoints)
+/// and the offset of its states in data.act.
+struct JointActuatorRef {
+  const ForceElement* element = nullptr;
+  int act_offset = 0;
+};
+
+/// The sample with the joint moments of actuator force elements (muscles)
+/// counted beside qfrc_actuator: per joint, torque u_i = qfrc_actuator +
+/// sum of actuatorTorque, power = qfrc_actuator v_actuatorDof +
+/// actuatorTorque phi_i'. With no actuators it is locomotionSample(model,
+/// data), bit for bit.
+LocomotionSample locomotionSample(const Model& model, const Data& data, std::span<const JointActuatorRef> actuators);
 
 /// The tail-to-head direction of the chain: from the tail end of link 1 to
 /// the head tip (unit vector; x if they coincide). Needs forwardKinematics.

@@ -61,7 +61,11 @@ class System final : public OdeSystem {
   std::vector<std::string> trajectoryColumns() const override;
   void appendRow(const Data& data, const Vec2& forward, std::vector<double>& out) const override;
   std::string firstBadQuantity(const Data& data) const override;
-  LocomotionSample sample(const Data& data) const override { return locomotionSample(model_, data); }
+  /// The metrics' sample, with the joint moments of actuator force elements
+  /// (muscles) counted as actuator torque and work.
+  LocomotionSample sample(const Data& data) const override {
+    return locomotionSample(model_, data, joint_actuators_);
+  }
   Vec2 initialForward(const Data& data) const override { return tailToHead(model_, data); }
   std::optional<double> gaitPeriod() const override { return gait_->period(); }
   double weight() const override { return model_.totalMass() * model_.g; }
@@ -73,6 +77,7 @@ class System final : public OdeSystem {
   std::unique_ptr<Gait> gait_;
   std::unique_ptr<Controller> controller_;
   std::vector<int> act_offset_;
+  std::vector<JointActuatorRef> joint_actuators_;  ///< the elements that actuate the joints
   int ctl_offset_ = 0;
 };
 

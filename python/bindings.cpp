@@ -748,8 +748,8 @@ PYBIND11_MODULE(_snakesim, m) {
     // checked path, kept as _aba and _forward_kinematics
     m.attr("_aba") = m.attr("aba");
     m.attr("_forward_kinematics") = m.attr("forward_kinematics");
-    g_fast_aba = {&abaCall, m.attr("_aba").release().ptr()};
-    g_fast_fk = {&forwardKinematicsCall, m.attr("_forward_kinematics").release().ptr()};
+    g_fast_aba = {&abaCall, py::object(m.attr("_aba")).release().ptr()};
+    g_fast_fk = {&forwardKinematicsCall, py::object(m.attr("_forward_kinematics")).release().ptr()};
     // static storage: the method definitions live as long as the functions made from them
     static PyMethodDef aba_def{"aba", reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(&fastAba)),
                                METH_FASTCALL | METH_KEYWORDS, kAbaDoc};

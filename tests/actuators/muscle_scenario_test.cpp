@@ -219,9 +219,6 @@ TEST(MuscleScenario, KeysAreListed) {
     EXPECT_NE(keys.find(k), std::string::npos) << k;
 }
 
-}  // namespace
-}  // namespace snakesim
-
 // Muscle runs' metrics count the muscles' mechanical power (eq 38's moment
 // times the joint rate = sum F (-d') per joint): energy_abs_J is the integral
 // of sum_i |tau_i phi_i'| that the element integrates itself (muscle_work_abs_J,
@@ -230,9 +227,9 @@ TEST(MuscleScenario, KeysAreListed) {
 // trajectory's forces and lengths alone (central differences at 1 kHz).
 TEST(MuscleScenario, MetricsCountTheMusclesPower) {
   // trapezoidal rule on 2e-4 s steps against the RK4 state: same integrand
-  constexpr double kStateTolRel = 1e-3;
+  constexpr double kStateTolRel = 1e-4;  // measured 2.8e-6 (3 s), 1.7e-6 (36 s)
   // finite differences and trapezoids at the 1 ms output rows (joints hit the end stops)
-  constexpr double kTrajectoryTolRel = 0.02;
+  constexpr double kTrajectoryTolRel = 0.02;  // measured 0.4 %
   constexpr double kRun_s = 3.0;
   const Scenario sc = parseScenario(experiment("paper003_locomotion.yaml"), kFile,
                                     {parseOverride("run.duration=" + std::to_string(kRun_s)),
@@ -277,3 +274,6 @@ TEST(MuscleScenario, MetricsCountTheMusclesPower) {
   EXPECT_NEAR(rr.metrics.energy_abs_J, energy, kTrajectoryTolRel * energy);
   EXPECT_NEAR(rr.metrics.energy_abs_J, energy_column, kTrajectoryTolRel * energy);
 }
+
+}  // namespace
+}  // namespace snakesim

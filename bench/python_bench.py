@@ -9,7 +9,7 @@
    16-link model (nv = 18), and forward_kinematics + aba, per call.
 
     PYTHONPATH=build/python /usr/bin/python3 bench/python_bench.py --binary build/snakesim
-Targets: run() overhead < 5 %; aba < 2 us per call.
+Targets: run() overhead < 5 %; aba < 2 us per call. --aba-only skips part 1.
 """
 import argparse
 import os
@@ -31,8 +31,14 @@ def main():
     p.add_argument("--scenario", default=str(ROOT / "experiments" / "demo_serpentine_002.yaml"))
     p.add_argument("--repeat", type=int, default=5)
     p.add_argument("--calls", type=int, default=200000, help="aba calls per timing")
+    p.add_argument("--aba-only", action="store_true", help="skip the run() part (1.)")
     a = p.parse_args()
+    if not a.aba_only:
+        bench_run(a)
+    bench_aba(a)
 
+
+def bench_run(a):
     # 1. run() against the CLI, interleaved so that the machine's load hits both alike
     cli_s, py_s, loop_s = [], [], []
     with tempfile.TemporaryDirectory() as tmp:
@@ -53,6 +59,9 @@ def main():
     print(f"  C++ run loop inside that call         {loop:.4f} s   Python call over its loop {py / loop:.4f} "
           f"(overhead {100 * (py / loop - 1):+.2f} %)")
 
+
+
+def bench_aba(a):
     # 2. aba from Python on the 16-link model
     system = snakesim.System(snakesim.load(a.scenario))
     model, data = system.model, system.initial_data()
@@ -66,7 +75,7 @@ def main():
     print(f"aba from Python, {model.nlink} links (nv {model.nv}), best of {a.repeat} x {n} calls:")
     print(f"  aba(model, data)                      {1e6 * t_aba:.3f} us per call")
     print(f"  the same aba in a C++ loop            {1e6 * t_cpp:.3f} us per call "
-          f"(the Python call adds {1e6 * (t_aba - t_cpp):.3f} us)")
+          f"(the Python call adds {1e6 * (t_aba - t_cpp):.3f} us; ratio {t_aba / t_cpp:.3f})")
     print(f"  forward_kinematics + aba              {1e6 * t_both:.3f} us per call")
     print(f"  (an empty Python lambda call          {1e6 * t_empty:.3f} us)")
 

@@ -365,6 +365,8 @@ def rows(r, test_bin):
                    "003_eta_coefficient"))
     out.append(row("003", "eq 39", "power efficiency eta at snakesim's speed", "-", "1.556 v", eta3,
                    "eta = (sum m_i) g v / W_R, v = average_speed_m_per_s", "003_eta"))
+    # the paper gives eta as a function of v, not a number: shown, not compared (the row above compares eta / v)
+    out[-1]["tolerance"] = "none (the paper gives eta = 1.556 v, compared as eta / v above)"
     # paper 004
     for case in ("case1", "case2"):
         for axis in P004_AXES:

@@ -50,11 +50,11 @@ def run_cli(cli, args):
 
 def test_taguchi_matches_cli(cli, demo_path, tmp_path):
     out = tmp_path / "cli"
-    p = run_cli(cli, ["taguchi", str(demo_path), "--factor", "gait.alpha=0.3,0.5", "--factor", "gait.omega=2,3",
+    p = run_cli(cli, ["taguchi", str(demo_path), "--factor", "gait.alpha=0.3,0.5", "--factor", "gait.speed=0.1,0.2",
                       "--factor", "gait.K_n=1,2", "--response", "energy_per_distance_J_per_m", "--goal", "smaller",
                       *SHORT_SET, "--out", str(out), "--jobs", "2"])
     assert p.returncode == 0, p.stderr
-    res = snakesim.taguchi(demo_path, factors={"gait.alpha": [0.3, 0.5], "gait.omega": [2, 3], "gait.K_n": "1,2"},
+    res = snakesim.taguchi(demo_path, factors={"gait.alpha": [0.3, 0.5], "gait.speed": [0.1, 0.2], "gait.K_n": "1,2"},
                            response="energy_per_distance_J_per_m", goal="smaller", set=SHORT, jobs=1)
     assert isinstance(res, snakesim.StudyTables)
     assert set(res.tables()) == {"design", "runs", "main_effects", "anova"}
@@ -70,7 +70,7 @@ def test_taguchi_matches_cli(cli, demo_path, tmp_path):
 
 
 def test_taguchi_out_folder_and_pandas(demo_path, tmp_path):
-    res = snakesim.taguchi(str(demo_path), factors={"gait.alpha": [0.3, 0.5], "gait.omega": [2, 3]},
+    res = snakesim.taguchi(str(demo_path), factors={"gait.alpha": [0.3, 0.5], "gait.speed": [0.1, 0.2]},
                            response="forward_velocity_m_per_s", goal="larger", set=SHORT, out=tmp_path / "tg")
     assert res.folder == str(tmp_path / "tg") and (tmp_path / "tg" / "runs.csv").exists()
     # a used folder is refused as the CLI refuses it; force starts over
@@ -78,7 +78,7 @@ def test_taguchi_out_folder_and_pandas(demo_path, tmp_path):
         snakesim.taguchi(demo_path, factors={"gait.alpha": [0.3, 0.5]}, response="forward_velocity_m_per_s",
                          set=SHORT, out=tmp_path / "tg")
     assert info.value.file == "--out"
-    again = snakesim.taguchi(demo_path, factors={"gait.alpha": [0.3, 0.5], "gait.omega": [2, 3]},
+    again = snakesim.taguchi(demo_path, factors={"gait.alpha": [0.3, 0.5], "gait.speed": [0.1, 0.2]},
                              response="forward_velocity_m_per_s", goal="larger", set=SHORT, out=tmp_path / "tg",
                              force=True)
     assert np.array_equal(again["runs"]["forward_velocity_m_per_s"], res["runs"]["forward_velocity_m_per_s"])
@@ -105,11 +105,11 @@ def test_search_matches_cli(cli, demo_path, tmp_path):
 def test_optimise_matches_cli(cli, demo_path, tmp_path):
     out = tmp_path / "cli"
     p = run_cli(cli, ["optimise", str(demo_path), "--method", "cobyla", "--key", "gait.alpha=0.3:0.7",
-                      "--key", "gait.omega=2:4", "--minimise", "energy_per_distance_J_per_m",
+                      "--key", "gait.speed=0.1:0.3", "--minimise", "energy_per_distance_J_per_m",
                       "--constraint", "forward_velocity_m_per_s>=0.001", "--budget", "6", *SHORT_SET,
                       "--out", str(out)])
     assert p.returncode == 0, p.stderr
-    res = snakesim.optimise(demo_path, keys={"gait.alpha": (0.3, 0.7), "gait.omega": "2:4"},
+    res = snakesim.optimise(demo_path, keys={"gait.alpha": (0.3, 0.7), "gait.speed": "0.1:0.3"},
                             minimise="energy_per_distance_J_per_m", method="cobyla",
                             constraints=["forward_velocity_m_per_s>=0.001"], budget=6, set=SHORT)
     assert_same_table(res["runs"], out / "runs.csv")

@@ -17,8 +17,8 @@ class OpenLoop final : public Controller {
   OpenLoop(const OpenLoopControl& p, const ControlSetup&) : p_(p) {}
   std::string type() const override { return OpenLoopControl::kTag; }
   bool apply(const Model& m, Data& data, int) const override {
-    // paper 004 eq 14
-    for (int j = 0; j < m.njoint(); ++j) data.qfrc_actuator[m.joint_dof[j]] = limited(data.ref.tau[j], p_.tau_limit);
+    // paper 004 eq 14, on the dof each actuator drives (a series elastic actuator's rotor, else the joint)
+    for (int j = 0; j < m.njoint(); ++j) data.qfrc_actuator[m.actuatorDof(j)] = limited(data.ref.tau[j], p_.tau_limit);
     return false;
   }
 

@@ -119,6 +119,11 @@ void printRunSummary(const Scenario& sc, const RunResult& rr, const std::string&
              number(m.cost_of_transport));
   fmt::print("  locomotive efficiency  {} (normal slip {} m/s, mean square torque {} N^2 m^2)\n",
              number(m.locomotive_efficiency), number(m.mean_normal_slip_m_per_s), number(m.mean_square_torque_N2m2));
+  // only when they happened (docs/joint_limits.md)
+  if (m.joint_limit_energy_J != 0.0) fmt::print("  joint stops took       {} J\n", number(m.joint_limit_energy_J));
+  if (m.self_intersection_events.value_or(0) > 0)
+    fmt::print("  SELF-INTERSECTION      {} times, {} s crossed (two non-adjacent links)\n", *m.self_intersection_events,
+               number(m.self_intersection_time_s.value_or(0.0)));
   fmt::print("  files: {}, {}\n", (std::filesystem::path(dir) / "trajectory.csv").string(),
              (std::filesystem::path(dir) / "summary.json").string());
 }

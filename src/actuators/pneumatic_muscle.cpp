@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "snakesim/environment/joint_limit.hpp"
+
 namespace snakesim {
 
 namespace {
@@ -343,11 +345,10 @@ double PneumaticMuscles::jointTorque(const Model& model, const Data& data, int j
 
 double PneumaticMuscles::stopTorque(const Model& model, const Data& data, int joint) const {
   const int dof = model.joint_dof[joint];
-  const double phi = data.q[dof], phi_dot = data.v[dof], lim = p_.joint_limit;
-  // end stop: spring-damper beyond +-limit that only pushes back
-  if (phi > lim) return std::min(0.0, -p_.stop_stiffness * (phi - lim) - p_.stop_damping * phi_dot);
-  if (phi < -lim) return std::max(0.0, -p_.stop_stiffness * (phi + lim) - p_.stop_damping * phi_dot);
-  return 0.0;
+  if (!p_.end_stops) return 0.0;
+  // end stop: the robot's joint-limit law, a spring-damper beyond +-limit that only pushes back
+  return jointLimitTorque(data.q[dof], data.v[dof], -p_.joint_limit, p_.joint_limit, p_.stop_stiffness,
+                          p_.stop_damping);
 }
 
 void PneumaticMuscles::apply(const Model& model, Data& data, int act_offset) const {
@@ -394,6 +395,10 @@ void PneumaticMuscles::apply(const Model& model, Data& data, int act_offset) con
   data.act_dot[w + 2] = stop_rate;
 }
 
+double PneumaticMuscles::endStopEnergy(const Model&, const Data& data, int act_offset) const {
+  return -data.act[act_offset + workStateOffset() + 2];
+}
+
 void PneumaticMuscles::outputColumns(const Model& /*model*/, std::vector<std::string>& names) const {
   for (int j = 1; j <= njoint_; ++j)
     for (const char* side : {"L", "R"}) {
@@ -403,10 +408,11 @@ void PneumaticMuscles::outputColumns(const Model& /*model*/, std::vector<std::st
       names.push_back(fmt::format("valve_{}_{}", j, side));
     }
   for (int j = 1; j <= njoint_; ++j) names.push_back(fmt::format("muscle_torque_{}_Nm", j));
-  for (int j = 1; j <= njoint_; ++j) names.push_back(fmt::format("stop_torque_{}_Nm", j));
+  if (p_.end_stops)
+    for (int j = 1; j <= njoint_; ++j) names.push_back(fmt::format("stop_torque_{}_Nm", j));
   names.push_back("muscle_work_J");
   names.push_back("muscle_work_abs_J");
-  names.push_back("stop_work_J");
+  if (p_.end_stops) names.push_back("stop_work_J");
 }
 
 void PneumaticMuscles::outputValues(const Model& model, const Data& data, int act_offset,
@@ -419,8 +425,9 @@ void PneumaticMuscles::outputValues(const Model& model, const Data& data, int ac
       out.push_back(valveState(j, side, data.time));
     }
   for (int j = 0; j < njoint_; ++j) out.push_back(jointTorque(model, data, j, act_offset));
-  for (int j = 0; j < njoint_; ++j) out.push_back(stopTorque(model, data, j));
-  for (int k = 0; k < 3; ++k) out.push_back(data.act[act_offset + workStateOffset() + k]);
+  if (p_.end_stops)
+    for (int j = 0; j < njoint_; ++j) out.push_back(stopTorque(model, data, j));
+  for (int k = 0; k < (p_.end_stops ? 3 : 2); ++k) out.push_back(data.act[act_offset + workStateOffset() + k]);
 }
 
 }  // namespace snakesim

@@ -113,11 +113,20 @@ void describe(Archive& a, PneumaticMuscleParams& p) {
   a.number("time_constant", p.time_constant, Bound::kPositive,
            {"s", "first-order pressure lag dP/dt = (P_cmd - P) / time_constant", "paper 003 sec. 4.3 (0.1 s)"});
   a.number("joint_limit", p.joint_limit, Bound::kPositive,
-           {"rad", "end stop at +-joint_limit", "paper 003 sec. 6.1 (+-30 deg)"});
+           {"rad",
+            "range the geometry is checked over, and the end stop at +-joint_limit unless robot.joint_limit is given "
+            "(both are the robot's one joint-limit stop)",
+            "paper 003 sec. 6.1 (+-30 deg)"});
   a.number("stop_stiffness", p.stop_stiffness, Bound::kNonNegative,
-           {"N m/rad", "end-stop spring beyond the limit (not in the paper: 1 deg past holds 0.35 N m)", ""});
+           {"N m/rad",
+            "end-stop spring beyond the limit (not in the paper: 1 deg past holds 0.35 N m); or "
+            "robot.joint_limit_stiffness, not both",
+            ""});
   a.number("stop_damping", p.stop_damping, Bound::kNonNegative,
-           {"N m s/rad", "end-stop damping beyond the limit (not in the paper: about half of critical)", ""});
+           {"N m s/rad",
+            "end-stop damping beyond the limit (not in the paper: about half of critical); or robot.joint_limit_damping, "
+            "not both",
+            ""});
 
   // ---- valves -------------------------------------------------------------------
   a.section("valves", [&](Archive& v) {

@@ -135,6 +135,8 @@ ojson metricsJson(const Metrics& m) {
   ojson j = ojson::object();
   for (const auto& [name, value] : metricValues(m)) {
     if (name == "gait_cycles") j[name] = m.gait_cycles;
+    else if (name == "self_intersection_events" && m.self_intersection_events) j[name] = *m.self_intersection_events;
+    else if (name == "self_intersecting" && m.self_intersection_events) j[name] = *m.self_intersection_events > 0 ? 1 : 0;
     else j[name] = jnum(value);
     if (name == "forward_distance_m") {
       j["com_start_m"] = jvec(m.com_start_m);
@@ -172,6 +174,10 @@ ojson summaryJson(const Scenario& scenario, const System& system, const RunResul
   for (const auto& [name, v] : numericMetrics(result.metrics)) {
     if (name == "average_power_cycles_W" && !result.metrics.average_power_cycles_W) {
       why[name] = "no whole gait cycle in the run";
+      continue;
+    }
+    if (name.rfind("self_intersect", 0) == 0 && !result.metrics.self_intersection_events) {
+      why[name] = "not checked: this model has no link geometry (control_oriented)";
       continue;
     }
     if (std::isfinite(v)) continue;

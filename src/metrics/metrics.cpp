@@ -73,6 +73,18 @@ void MetricsAccumulator::update(double t, const LocomotionSample& s) {
   prev_ = s;
 }
 
+void MetricsAccumulator::selfIntersection(double t, bool crossing) {
+  if (crossing_prev_) {
+    // trapezoidal rule on the 0/1 indicator between checks
+    cross_time_ += 0.5 * (t - t_cross_prev_) * ((*crossing_prev_ ? 1.0 : 0.0) + (crossing ? 1.0 : 0.0));
+    if (crossing && !*crossing_prev_) ++cross_events_;
+  } else if (crossing) {
+    ++cross_events_;
+  }
+  crossing_prev_ = crossing;
+  t_cross_prev_ = t;
+}
+
 Metrics MetricsAccumulator::finish(double t, const LocomotionSample& s, double weight) const {
   Metrics m = m_;
   // averages over the run's own duration (it may start at t0 != 0)
@@ -108,6 +120,10 @@ Metrics MetricsAccumulator::finish(double t, const LocomotionSample& s, double w
   // over the product of the normal slip and the mean square torque
   if (m.normal_slip_distance_m > 0.0 && m.mean_square_torque_N2m2 > 0.0)
     m.locomotive_efficiency = m.com_displacement_m / (m.normal_slip_distance_m * m.mean_square_torque_N2m2);
+  if (crossing_prev_) {
+    m.self_intersection_events = cross_events_;
+    m.self_intersection_time_s = cross_time_;
+  }
   return m;
 }
 
@@ -129,7 +145,14 @@ std::vector<std::pair<std::string, double>> metricValues(const Metrics& m) {
           {"mean_square_torque_N2m2", m.mean_square_torque_N2m2},
           {"mean_normal_slip_m_per_s", m.mean_normal_slip_m_per_s},
           {"normal_slip_distance_m", m.normal_slip_distance_m},
-          {"locomotive_efficiency", m.locomotive_efficiency}};
+          {"locomotive_efficiency", m.locomotive_efficiency},
+          {"joint_limit_energy_J", m.joint_limit_energy_J},
+          {"self_intersection_events",
+           m.self_intersection_events ? static_cast<double>(*m.self_intersection_events) : std::nan("")},
+          {"self_intersection_time_s", m.self_intersection_time_s.value_or(std::nan(""))},
+          // the flag of a sweep's results.csv: 1 when the body crossed itself at any check
+          {"self_intersecting",
+           m.self_intersection_events ? (*m.self_intersection_events > 0 ? 1.0 : 0.0) : std::nan("")}};
 }
 
 }  // namespace snakesim

@@ -1,6 +1,7 @@
 // From a read scenario to the System that runs it.
 #include <stdexcept>
 
+#include "snakesim/actuators/pneumatic_muscle.hpp"
 #include "snakesim/scenario/scenario.hpp"
 
 namespace snakesim {
@@ -8,8 +9,20 @@ namespace snakesim {
 std::unique_ptr<System> buildSystem(const Scenario& sc) {
   Model model = buildSnake(sc.robot);
   std::vector<std::unique_ptr<ForceElement>> elements, actuator_elements;
+  // one end-stop mechanism for every joint type (environment/joint_limit.hpp):
+  // pneumatic muscles leave theirs (paper 003 sec. 6.1, +-joint_limit) to the
+  // robot's JointLimit, built from the actuator's keys unless robot.joint_limit is given
+  ComponentSpec actuators = sc.actuators;
+  JointLimitParams limits = sc.joint_limit;
+  // (range, stiffness and damping each the robot's key when given, else the actuator's)
+  if (auto* mp = std::any_cast<PneumaticMuscleParams>(&actuators.params)) {
+    mp->end_stops = false;
+    if (limits.limit.empty()) limits.limit = {Range{-mp->joint_limit, mp->joint_limit}};
+    if (!sc.source.given("robot.joint_limit_stiffness")) limits.stiffness = mp->stop_stiffness;
+    if (!sc.source.given("robot.joint_limit_damping")) limits.damping = mp->stop_damping;
+  }
   // the actuators' bodies (rotors) first: the model is compiled with them
-  actuatorRegistry().at(sc.actuators.tag).install(sc.actuators.params, model, actuator_elements);
+  actuatorRegistry().at(actuators.tag).install(actuators.params, model, actuator_elements);
   // ground friction acts on a horizontal plane (validate() rejects it on a vertical one)
   if (sc.groundFriction() && sc.robot.plane != Plane::kHorizontal)
     throw InputError(sc.file, 0, "environment.ground.model",
@@ -18,7 +31,7 @@ std::unique_ptr<System> buildSystem(const Scenario& sc) {
   if (sc.terrain.enabled)
     elements.push_back(std::make_unique<TerrainContact>(Terrain(terrainPolygons(sc.terrain)), sc.terrain.contact));
   for (auto& e : actuator_elements) elements.push_back(std::move(e));
-  if (!sc.joint_limit.limit.empty()) elements.push_back(std::make_unique<JointLimit>(sc.joint_limit));
+  if (!limits.limit.empty()) elements.push_back(std::make_unique<JointLimit>(limits));
   if (sc.water.enabled && !sc.water.control_oriented) elements.push_back(std::make_unique<Hydrodynamics>(sc.water.hydro));
   ComponentSpec controller = sc.controller;
   controller.tag = controllerTag(sc);

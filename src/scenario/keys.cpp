@@ -72,6 +72,20 @@ class Lister final : public Archive {
     }
     row(key, type, info, def);
   }
+  void ranges(const std::string& key, std::vector<Range>& v, int, const char* item, const std::string& keyword,
+              const KeyInfo& info) override {
+    const std::string count = std::string(item) == "joint" ? "N-1" : "N";
+    std::string type = fmt::format("number > 0 (range [-x, x]), [lo, hi] (lo < hi) or list of {} [lo, hi] (one per {})",
+                                   count, item);
+    if (!keyword.empty()) type = keyword + ", or " + type;
+    std::string def = keyword;
+    if (!v.empty()) {
+      std::vector<std::string> parts;
+      for (const Range& r : v) parts.push_back(fmt::format("[{}, {}]", num(r.lo), num(r.hi)));
+      def = v.size() == 1 ? parts[0] : "[" + join(parts, ", ") + "]";
+    }
+    row(key, type, info, def);
+  }
   void list(const std::string& key, std::vector<double>& v, const char* what, const KeyInfo& info) override {
     std::vector<std::string> parts;
     for (double x : v) parts.push_back(num(x));

@@ -205,6 +205,65 @@ class Reader final : public Archive {
     out_[key] = num(value[0]);
   }
 
+  void ranges(const std::string& key, std::vector<Range>& value, int count, const char* item,
+              const std::string& keyword, const KeyInfo& info) override {
+    known(key);
+    const YAML::Node v = get(key);
+    const std::string expected =
+        fmt::format("expected {}a number > 0 (the range [-x, x]), a pair [lo, hi] or a list of {} pairs (one per {})",
+                    keyword.empty() ? "" : fmt::format("'{}', ", keyword), count, item);
+    // one pair at path (its line), lo < hi
+    auto pair = [&](const YAML::Node& p, const std::string& path) {
+      const int line = lineOf(p);
+      if (!p.IsSequence() || p.size() != 2)
+        failAtLine(path, line, fmt::format("expected a pair [lo, hi], got {}", describe(p)));
+      const Range r{toNumber(path + "[0]", p[0], Bound::kAny, info.unit, lineOf(p[0])),
+                    toNumber(path + "[1]", p[1], Bound::kAny, info.unit, lineOf(p[1]))};
+      if (!(r.lo < r.hi))
+        failAtLine(path, line, fmt::format("lo must be below hi, got [{}, {}]", num(r.lo), num(r.hi)));
+      return r;
+    };
+    if (v.IsDefined()) {
+      if (isName(v) && !keyword.empty() && v.Scalar() == keyword) {
+        value.clear();
+      } else if (v.IsSequence()) {
+        // [lo, hi] (two numbers) or a list of pairs
+        const bool one_pair = v.size() == 2 && v[0].IsScalar() && v[1].IsScalar();
+        if (one_pair) {
+          value = {pair(v, sub(key))};
+        } else {
+          if (static_cast<int>(v.size()) != count)
+            fail(key, fmt::format("expected a pair [lo, hi] or {} pairs (one per {}; robot.links is {}), got a list of {}",
+                                  count, item, links_, v.size()));
+          value.clear();
+          for (size_t i = 0; i < v.size(); ++i) value.push_back(pair(v[i], fmt::format("{}[{}]", sub(key), i)));
+        }
+      } else {
+        double d = 0.0;
+        if (readNumber(v, d) == NumberRead::kNotNumber) fail(key, fmt::format("{}, got {}", expected, describe(v)));
+        const double x = toNumber(sub(key), v, Bound::kPositive, info.unit);
+        value = {Range{-x, x}};
+      }
+    }
+    // resolved: the keyword, a number for a symmetric range, else the pair(s)
+    auto pairNode = [](const Range& r) {
+      YAML::Node l(YAML::NodeType::Sequence);
+      l.push_back(num(r.lo));
+      l.push_back(num(r.hi));
+      l.SetStyle(YAML::EmitterStyle::Flow);
+      return l;
+    };
+    if (value.empty()) {
+      out_[key] = keyword;
+    } else if (value.size() == 1) {
+      out_[key] = value[0].lo == -value[0].hi ? YAML::Node(num(value[0].hi)) : pairNode(value[0]);
+    } else {
+      YAML::Node l(YAML::NodeType::Sequence);
+      for (const Range& r : value) l.push_back(pairNode(r));
+      out_[key] = l;
+    }
+  }
+
   void list(const std::string& key, std::vector<double>& value, const char* what, const KeyInfo&) override {
     known(key);
     const YAML::Node v = get(key);
@@ -698,7 +757,27 @@ void validate(const Scenario& sc) {
                              "{} (robot.actuators.geometry)",
                              i + 1, h1, a, inner ? "each end" : "the joint"));
     }
+    // one end-stop mechanism (environment/joint_limit.hpp, scenario/build.cpp): the robot's JointLimit, on
+    // robot.joint_limit or else the muscles' +-joint_limit, within the range their geometry is checked over
+    for (size_t j = 0; j < sc.joint_limit.limit.size(); ++j) {
+      const Range& r = sc.joint_limit.limit[j];
+      if (r.lo < -mp.joint_limit || r.hi > mp.joint_limit)
+        src.fail("robot.joint_limit",
+                 fmt::format("{} [{}, {}] rad goes beyond the muscles' +-{} rad (robot.actuators.joint_limit), the "
+                             "range their geometry (paper 003 eq 3) is checked over",
+                             sc.joint_limit.limit.size() == 1 ? std::string("the range") : fmt::format("joint {}'s range", j + 1),
+                             r.lo, r.hi, mp.joint_limit));
+    }
+    // the stop's stiffness and damping: the robot's key or the actuator's, not both
+    for (const auto& [robot_key, muscle_key] : {std::pair{"robot.joint_limit_stiffness", "robot.actuators.stop_stiffness"},
+                                                std::pair{"robot.joint_limit_damping", "robot.actuators.stop_damping"}})
+      if (src.given(robot_key) && src.given(muscle_key))
+        src.fail(robot_key, fmt::format("give the muscles' end stop one value: this or {} (the same stop)", muscle_key));
   }
+  // the stop's stiffness and damping act only with a stop
+  if (sc.joint_limit.limit.empty() && sc.actuators.tag != PneumaticMuscleParams::kTag)
+    for (const char* k : {"robot.joint_limit_stiffness", "robot.joint_limit_damping"})
+      if (src.given(k)) src.fail(k, "not used without robot.joint_limit (none: no end stop)");
   // the controller's own rule for its gait and actuators (control/controller.hpp)
   const GaitEntry& ge = gaitRegistry().at(sc.gait.tag);
   const ControllerEntry& ce = controllerRegistry().at(controllerTag(sc));

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "snakesim/metrics/self_intersection.hpp"
 #include "snakesim/sim/run_size.hpp"
 
 namespace snakesim {
@@ -47,6 +48,13 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
   // forward direction used in the velocity column: the metrics' one
   const Vec2 fwd = metrics.forwardDirection();
   system.appendRow(data, fwd, result.trajectory.values);
+  // self-intersection, checked with every trajectory row (metrics/self_intersection.hpp)
+  SelfIntersectionCheck self_check;
+  std::vector<Vec2> chain;
+  auto checkSelf = [&] {
+    if (system.chainPoints(data, chain)) metrics.selfIntersection(data.time, self_check.crossingPairs(chain) > 0);
+  };
+  checkSelf();
   std::string bad = system.firstBadQuantity(data);
   // the last finite state (time, q, v, act), restored on divergence so that
   // the trajectory ends on it and the metrics are taken there (preallocated)
@@ -81,6 +89,7 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
     const bool at_end = data.time >= t_end - eps;
     if (out_dt == 0.0 || data.time >= t0 + k_out * out_dt - eps || at_end) {
       system.appendRow(data, fwd, result.trajectory.values);
+      checkSelf();
       while (out_dt > 0.0 && t0 + k_out * out_dt <= data.time + eps) ++k_out;
     }
     if (progress && (data.time - t0) / options.duration >= next_progress) {
@@ -111,6 +120,7 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
   } else {
     result.completed = true;
   }
+  metrics.setJointLimitEnergy(system.endStopEnergy(data));
   result.metrics = metrics.finish(data.time, system.sample(data), system.weight());
   result.evaluations = integrator->evaluations();
   result.rejected = integrator->rejected();

@@ -9,6 +9,7 @@
 #include "snakesim/dynamics/aba.hpp"
 #include "snakesim/dynamics/momentum.hpp"
 #include "snakesim/dynamics/kinematics.hpp"
+#include "snakesim/metrics/self_intersection.hpp"
 
 namespace snakesim {
 
@@ -136,6 +137,17 @@ void System::appendRow(const Data& data, const Vec2& forward, std::vector<double
   out.push_back(kineticEnergy(m, data));
   out.push_back(potentialEnergy(m, data));
   for (size_t k = 0; k < elements_.size(); ++k) elements_[k]->outputValues(m, data, act_offset_[k], out);
+}
+
+bool System::chainPoints(const Data& data, std::vector<Vec2>& points) const {
+  snakesim::chainPoints(model_, data, points);
+  return true;
+}
+
+double System::endStopEnergy(const Data& data) const {
+  double e = 0.0;
+  for (size_t k = 0; k < elements_.size(); ++k) e += elements_[k]->endStopEnergy(model_, data, act_offset_[k]);
+  return e;
 }
 
 std::string System::firstBadQuantity(const Data& data) const {

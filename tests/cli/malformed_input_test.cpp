@@ -158,6 +158,27 @@ std::vector<Case> cases() {
                "did you mean"});
   c.push_back({"unknown top-level model", "model: submarine\n", {}, "FILE:1: model: ", "unknown value 'submarine'"});
 
+  // ---- joint limits (robot.joint_limit: a number, [lo, hi] or one pair per joint) -------------
+  const std::string kLimits = "robot:\n  links: 4\n";
+  c.push_back({"joint limit lo not below hi", kLimits + "  joint_limit: [0.5, -0.5]\n", {}, "FILE:3: robot.joint_limit: ",
+               "lo must be below hi"});
+  c.push_back({"joint limit pair of one joint reversed",
+               kLimits + "  joint_limit:\n    - [-0.5, 0.5]\n    - [0.2, 0.2]\n    - [-1, 1]\n", {},
+               "FILE:5: robot.joint_limit[1]: ", "lo must be below hi"});
+  c.push_back({"joint limit list of the wrong length", kLimits + "  joint_limit: [[-0.5, 0.5], [-1, 1]]\n", {},
+               "FILE:3: robot.joint_limit: ", "expected a pair [lo, hi] or 3 pairs"});
+  c.push_back({"joint limit entry not a pair", kLimits + "  joint_limit:\n    - [-0.5, 0.5]\n    - 0.3\n    - [-1, 1]\n",
+               {}, "FILE:5: robot.joint_limit[1]: ", "expected a pair [lo, hi]"});
+  c.push_back({"joint limit bound not a number", kLimits + "  joint_limit: [-0.5, abc]\n", {},
+               "FILE:3: robot.joint_limit[1]: ", "expected a number"});
+  c.push_back({"joint limit negative", kLimits + "  joint_limit: -0.5\n", {}, "FILE:3: robot.joint_limit: ", "> 0"});
+  c.push_back({"joint limit text", kLimits + "  joint_limit: wide\n", {}, "FILE:3: robot.joint_limit: ",
+               "expected 'none', a number > 0"});
+  c.push_back({"joint limit stiffness without a limit", kLimits + "  joint_limit_stiffness: 50\n", {},
+               "FILE:3: robot.joint_limit_stiffness: ", "not used without robot.joint_limit"});
+  c.push_back({"--set joint limit reversed", "name: x\n", {"--set", "robot.joint_limit=[1, 0]"},
+               "--set: robot.joint_limit: ", "lo must be below hi"});
+
   // ---- --set and --grid values ----------------------------------------------------------
   c.push_back({"--set with two documents", "name: x\n", {"--set", "gait.alpha=1\n---\n2"}, "--set: gait.alpha: ",
                "more than one YAML document"});

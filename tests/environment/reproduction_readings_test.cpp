@@ -120,14 +120,18 @@ TEST(ReadingSwitches, Eq14AsPrintedMultipliesJointTorqueByItsLinksAbsoluteRate) 
 
 TEST(JointLimit, TorqueIsZeroInsideRestoresOutsideAndNeverPulls) {
   constexpr double k = 100.0, c = 2.0, lim = 0.5;
-  EXPECT_EQ(jointLimitTorque(0.49, 10.0, lim, k, c), 0.0);
-  EXPECT_EQ(jointLimitTorque(-0.49, -10.0, lim, k, c), 0.0);
-  EXPECT_NEAR(jointLimitTorque(0.6, 0.0, lim, k, c), -10.0, kRoundOff);
-  EXPECT_NEAR(jointLimitTorque(-0.6, 0.0, lim, k, c), 10.0, kRoundOff);
-  EXPECT_NEAR(jointLimitTorque(0.6, 1.0, lim, k, c), -12.0, kRoundOff);
+  EXPECT_EQ(jointLimitTorque(0.49, 10.0, -lim, lim, k, c), 0.0);
+  EXPECT_EQ(jointLimitTorque(-0.49, -10.0, -lim, lim, k, c), 0.0);
+  EXPECT_NEAR(jointLimitTorque(0.6, 0.0, -lim, lim, k, c), -10.0, kRoundOff);
+  EXPECT_NEAR(jointLimitTorque(-0.6, 0.0, -lim, lim, k, c), 10.0, kRoundOff);
+  EXPECT_NEAR(jointLimitTorque(0.6, 1.0, -lim, lim, k, c), -12.0, kRoundOff);
   // leaving the stop fast: the damping would pull outward; the stop only lets go
-  EXPECT_EQ(jointLimitTorque(0.51, -10.0, lim, k, c), 0.0);
-  EXPECT_EQ(jointLimitTorque(-0.51, 10.0, lim, k, c), 0.0);
+  EXPECT_EQ(jointLimitTorque(0.51, -10.0, -lim, lim, k, c), 0.0);
+  EXPECT_EQ(jointLimitTorque(-0.51, 10.0, -lim, lim, k, c), 0.0);
+  // an asymmetric range [-0.2, 0.7]: each bound is its own
+  EXPECT_EQ(jointLimitTorque(0.6, 0.0, -0.2, 0.7, k, c), 0.0);
+  EXPECT_NEAR(jointLimitTorque(-0.3, 0.0, -0.2, 0.7, k, c), 10.0, kRoundOff);
+  EXPECT_NEAR(jointLimitTorque(0.8, 0.0, -0.2, 0.7, k, c), -10.0, kRoundOff);
 }
 
 // paper 004's torque wave turns its joints through many turns; a limit of

@@ -176,6 +176,12 @@ struct PneumaticMuscleParams {
   double joint_limit = 0.523599;      ///< rad, end stop at +-30 deg (paper 003 sec. 6.1)
   double stop_stiffness = 20.0;       ///< N m/rad beyond the limit
   double stop_damping = 0.04;         ///< N m s/rad beyond the limit
+  /// Whether this element applies the end stops itself (the element used on
+  /// its own). A scenario sets it false and builds the stops as the robot's
+  /// JointLimit (environment/joint_limit.hpp), one mechanism for every joint
+  /// type: from joint_limit, stop_stiffness and stop_damping when
+  /// robot.joint_limit is not given (scenario/build.cpp). Not a scenario key.
+  bool end_stops = true;
   MuscleCommand command = MuscleCommand::kWaveSign;
   MuscleWave wave;
   MuscleValveTable table;
@@ -212,9 +218,12 @@ class PneumaticMuscles final : public ForceElement {
   /// pressure_<i>_<L|R>_Pa, muscle_length_<i>_<L|R>_m, muscle_force_<i>_<L|R>_N,
   /// valve_<i>_<L|R> (0/1; the commanded fraction of supply for proportional
   /// valves), muscle_torque_<i>_Nm (eq 38, both muscles), stop_torque_<i>_Nm,
-  /// then muscle_work_J, muscle_work_abs_J, stop_work_J.
+  /// then muscle_work_J, muscle_work_abs_J, stop_work_J (the stop columns
+  /// only when end_stops is set; else the robot's joint_limit_* columns).
   void outputColumns(const Model& model, std::vector<std::string>& names) const override;
   void outputValues(const Model& model, const Data& data, int act_offset, std::vector<double>& out) const override;
+  /// Energy the own end stops took (J): minus their work; 0 without end_stops.
+  double endStopEnergy(const Model& model, const Data& data, int act_offset) const override;
 
   const PneumaticMuscleParams& params() const { return p_; }
   /// Commanded pressure (Pa) of the muscle on `side` of joint j at time t.
@@ -232,7 +241,9 @@ class PneumaticMuscles final : public ForceElement {
   /// Net muscle torque of joint j (eq 38 summed over both muscles, N m).
   double jointTorque(const Model& model, const Data& data, int joint, int act_offset) const;
   /// End-stop torque of joint j (N m, in the sense of phi), <= 0 beyond the
-  /// upper limit, >= 0 beyond the lower one.
+  /// upper limit, >= 0 beyond the lower one: jointLimitTorque
+  /// (environment/joint_limit.hpp) on [-joint_limit, joint_limit]; 0 when
+  /// end_stops is false.
   double stopTorque(const Model& model, const Data& data, int joint) const;
   /// Joint reference phi*_j(t) of the wave (rad): amplitude s_j(t).
   double waveReference(int joint, double t) const;

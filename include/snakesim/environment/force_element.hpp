@@ -28,6 +28,10 @@ class ForceElement {
   /// Values of those columns at data's state (forward() evaluated there).
   virtual void outputValues(const Model& /*model*/, const Data& /*data*/, int /*act_offset*/,
                             std::vector<double>& /*out*/) const {}
+  /// Energy end stops have taken from the chain so far (J, from data.act);
+  /// 0 for an element without stops. summary.json's joint_limit_energy_J is
+  /// the sum over elements.
+  virtual double endStopEnergy(const Model& /*model*/, const Data& /*data*/, int /*act_offset*/) const { return 0.0; }
   /// Named sensor outputs a controller may read, e.g. "spring_torque" (one
   /// channel per joint, N m). A controller finds them by name, never by the
   /// element's type.

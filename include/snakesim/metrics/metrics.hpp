@@ -51,6 +51,17 @@ struct Metrics {
   double normal_slip_distance_m = 0.0;
   /// paper 004 eq 13 (as derived): S / (slip distance * mean square torque).
   double locomotive_efficiency = 0.0;
+  /// Energy the joint end stops took from the chain over the run (J):
+  /// robot.joint_limit (environment/joint_limit.hpp), the muscles' stops
+  /// included; 0 without stops.
+  double joint_limit_energy_J = 0.0;
+  /// Self-intersection (metrics/self_intersection.hpp), checked at every
+  /// trajectory row: times the body went from not crossing itself to crossing
+  /// (a run that starts crossed counts one), and the time spent crossed
+  /// (trapezoidal rule over the checks, s). Empty when the system has no link
+  /// geometry to check (the control-oriented model).
+  std::optional<int> self_intersection_events;
+  std::optional<double> self_intersection_time_s;
 };
 
 /// The metrics as (name with SI unit, value) pairs, in summary.json's order:
@@ -94,6 +105,10 @@ class MetricsAccumulator {
     return finish(data.time, locomotionSample(model, data), model.totalMass() * model.g);
   }
   const Vec2& forwardDirection() const { return m_.forward_direction; }
+  /// A self-intersection check at time t: whether the body crosses itself.
+  void selfIntersection(double t, bool crossing);
+  /// The end stops' energy at the end of the run (J), set by the caller.
+  void setJointLimitEnergy(double energy) { m_.joint_limit_energy_J = energy; }
 
  private:
   Metrics m_;
@@ -104,6 +119,9 @@ class MetricsAccumulator {
   std::optional<double> period_;
   double cycle_energy_ = 0.0, cycle_time_ = 0.0;  ///< energy and time (since t0) at the last whole cycle
   int cycles_ = 0;
+  std::optional<bool> crossing_prev_;  ///< the last self-intersection check, none yet
+  double t_cross_prev_ = 0.0, cross_time_ = 0.0;
+  int cross_events_ = 0;
 };
 
 }  // namespace snakesim

@@ -29,6 +29,12 @@ namespace snakesim {
 /// What a number must respect.
 enum class Bound { kAny, kPositive, kNonNegative };
 
+/// A closed interval [lo, hi] (lo < hi), e.g. a joint's limits (rad).
+struct Range {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
 /// Documentation of one key: unit (SI, "" for dimensionless), meaning and
 /// source ("paper 002 eq 15", or why the default was chosen).
 struct KeyInfo {
@@ -70,6 +76,12 @@ class Archive {
   /// and is an error; the default is value as given.
   virtual void perItem(const std::string& key, std::vector<double>& value, int count, const char* item,
                        const std::string& keyword, Bound bound, const KeyInfo& info) = 0;
+  /// Ranges [lo, hi], lo < hi: `keyword` (value left empty), one number
+  /// x > 0 (the range [-x, x] for every item), one pair [lo, hi] for every
+  /// item, or a list of `count` pairs (one per `item`, e.g. "joint"). value
+  /// holds one range (every item) or `count`; the default is value as given.
+  virtual void ranges(const std::string& key, std::vector<Range>& value, int count, const char* item,
+                      const std::string& keyword, const KeyInfo& info) = 0;
   /// A fixed-size list of numbers (size of value on entry); `what` names the entries.
   virtual void list(const std::string& key, std::vector<double>& value, const char* what, const KeyInfo& info) = 0;
   /// `keyword` (value empty) or a list [x, y] (value set).

@@ -48,6 +48,12 @@ class OdeSystem {
   virtual std::optional<double> gaitPeriod() const = 0;
   /// Total weight m g (N), for the cost of transport.
   virtual double weight() const = 0;
+  /// The chain's centre-line points for the self-intersection check
+  /// (metrics/self_intersection.hpp chainPoints), at data's state (forward()
+  /// evaluated there); false when the system has no link geometry.
+  virtual bool chainPoints(const Data& /*data*/, std::vector<Vec2>& /*points*/) const { return false; }
+  /// Energy the joint end stops have taken so far (J), at data's state.
+  virtual double endStopEnergy(const Data& /*data*/) const { return 0.0; }
 };
 
 }  // namespace snakesim

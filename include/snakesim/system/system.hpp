@@ -65,6 +65,8 @@ class System final : public OdeSystem {
   Vec2 initialForward(const Data& data) const override { return tailToHead(model_, data); }
   std::optional<double> gaitPeriod() const override { return gait_->period(); }
   double weight() const override { return model_.totalMass() * model_.g; }
+  bool chainPoints(const Data& data, std::vector<Vec2>& points) const override;
+  double endStopEnergy(const Data& data) const override;
 
  private:
   Model model_;

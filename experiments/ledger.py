@@ -46,6 +46,9 @@ TOLERANCES = {
     "003_distance": ("rel", 0.25, False),
     "004_creep": ("sign", None, False),
     "004_slip": ("info", None, False),
+    # a creeping body does not cross itself (paper 004 shows none); snakesim's
+    # summary.json self_intersecting flag (metrics/self_intersection.hpp)
+    "004_self_intersection": ("bool", None, False),
 }
 
 
@@ -200,7 +203,9 @@ def negPeak(rows, col, t0=4.0, period=2.0):
 
 # ---- the experiments ------------------------------------------------------------
 LINK_LENGTHS = (0.07, 0.14)
-TORQUE_WAVE_LIMIT_RAD = 1.0471975511965976  # 60 deg: the ledger's stated limit for paper 004's torque wave
+# the ledger's stated limits for paper 004's torque wave (the paper gives none): 60 and 30 deg, symmetric,
+# the stop's default stiffness 100 N m/rad and damping 1 N m s/rad (0.8 N m holds a joint 0.008 rad past)
+TORQUE_WAVE_LIMITS_DEG = (60, 30)
 STAIR_END_M = 0.47 + 0.11  # paper000_stair.yaml: the stair's far edge
 P001_GRIDS = {"alpha": "gait.alpha=0.0872664626:1.0471975512:0.0872664626",
               "omega": "gait.omega=0.5235987756:3.6651914292:0.5235987756",
@@ -245,9 +250,10 @@ def plan(r, quick):
                 r.run(f"p004_{case}_{axis}_{phase}", f"paper004_{case}.yaml",
                       sets + [f"gait.phase_reference={phase}"] + (["run.duration=2"] if quick else []))
     r.run("p004_torque_wave", "paper004_torque_wave.yaml", ["run.duration=2"] if quick else [])
-    # the same with joint limits (paper 004 gives none; 60 deg, the stop's default stiffness and damping)
-    r.run("p004_torque_wave_limit", "paper004_torque_wave.yaml",
-          [f"robot.joint_limit={TORQUE_WAVE_LIMIT_RAD}"] + (["run.duration=2"] if quick else []))
+    # the same with joint limits (paper 004 gives none; the stop's default stiffness and damping)
+    for deg in TORQUE_WAVE_LIMITS_DEG:
+        r.run(f"p004_torque_wave_limit{deg}", "paper004_torque_wave.yaml",
+              [f"robot.joint_limit={deg * 3.141592653589793 / 180!r}"] + (["run.duration=2"] if quick else []))
 
 
 def propositions(r, m):
@@ -351,7 +357,8 @@ def rows(r, test_bin):
                 out.append(row("004", f"simulation one, {case.replace('case', 'case ')}",
                                "normal slip distance per link", "m", "curve only", r.metric(n, "normal_slip_distance_m"),
                                rd, "004_slip"))
-    for name, reading in (("p004_torque_wave", "no joint limits"), ("p004_torque_wave_limit", "joint limit 60 deg")):
+    for name, reading in [("p004_torque_wave", "no joint limits")] + [
+            (f"p004_torque_wave_limit{deg}", f"joint limit +-{deg} deg") for deg in TORQUE_WAVE_LIMITS_DEG]:
         d = r.metric(name, "forward_distance_m")
         out.append(row("004", "simulation two", "torque wave: forward distance in 10 s", "m", "creeps forward", d,
                        reading, "004_creep"))
@@ -371,7 +378,12 @@ def rows(r, test_bin):
                            heading, reading, "004_slip"))
         if "joint_limit_energy_J" in traj[0]:
             out.append(row("004", "simulation two", "torque wave: energy the joint stops took", "J", "no stops in the paper",
-                           float(traj[-1]["joint_limit_energy_J"]), reading, "004_slip"))
+                           r.metric(name, "joint_limit_energy_J"), reading, "004_slip"))
+        crossed = r.metric(name, "self_intersecting")
+        out.append(row("004", "simulation two", "torque wave: body crosses itself (two non-adjacent links)", "",
+                       False, None if crossed is None else bool(crossed), reading, "004_self_intersection"))
+        out.append(row("004", "simulation two", "torque wave: time the body is crossed", "s", "none shown",
+                       r.metric(name, "self_intersection_time_s"), reading, "004_slip"))
     return out
 
 

@@ -11,9 +11,11 @@ robot:
   links: 20                  # paper 004: the robot of simulation one (20 links)
   # Paper 004's Table I is lost in the text: the same choice as
   # paper004_case1.yaml (l = 0.1 m, m = 1 kg), for the same reasons. With
-  # 1 kg links this torque wave makes the snake creep forward (about
-  # 2.5 cm/s), as the paper reports; with 0.1 kg links the same 0.8 N m
-  # throws the light body about (its CoM moves 1 m in 10 s, net backwards).
+  # 0.1 kg links the same 0.8 N m throws the light body about. Without joint
+  # limits (paper 004 gives none) the joints turn through many turns and the
+  # body crosses itself; the ledger (docs/reproduction.md, paper 004
+  # simulation two) runs it with none and with robot.joint_limit 60 and 30 deg
+  # and says whether it creeps.
   link_length: 0.1
   link_mass: 1.0
   link_inertia: rod          # not in paper 004: uniform rod

@@ -119,13 +119,13 @@ void describe(Archive& a, PneumaticMuscleParams& p) {
             "paper 003 sec. 6.1 (+-30 deg)"});
   a.number("stop_stiffness", p.stop_stiffness, Bound::kNonNegative,
            {"N m/rad",
-            "end-stop spring beyond the limit (not in the paper: 1 deg past holds 0.35 N m); or "
-            "robot.joint_limit_stiffness, not both",
+            "end-stop spring beyond the limit, also of a narrower robot.joint_limit (not in the paper: 1 deg past "
+            "holds 0.35 N m)",
             ""});
   a.number("stop_damping", p.stop_damping, Bound::kNonNegative,
            {"N m s/rad",
-            "end-stop damping beyond the limit (not in the paper: about half of critical); or robot.joint_limit_damping, "
-            "not both",
+            "end-stop damping beyond the limit, also of a narrower robot.joint_limit (not in the paper: about half of "
+            "critical)",
             ""});
 
   // ---- valves -------------------------------------------------------------------

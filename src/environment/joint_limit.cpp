@@ -15,9 +15,13 @@ void describe(Archive& a, JointLimitParams& p, int joints) {
             "limit (pneumatic_muscle: none = the actuator's +-joint_limit)",
             ""});
   a.number("joint_limit_stiffness", p.stiffness, Bound::kPositive,
-           {"N m/rad", "stiffness k of the end stop (a steady torque tau holds a joint tau / k past its bound)", ""});
+           {"N m/rad",
+            "stiffness k of the end stop (a steady torque tau holds a joint tau / k past its bound); pneumatic_muscle: "
+            "its stop_stiffness instead",
+            ""});
   a.number("joint_limit_damping", p.damping, Bound::kNonNegative,
-           {"N m s/rad", "damping c of the end stop (only past the stop)", ""});
+           {"N m s/rad", "damping c of the end stop (only past the stop); pneumatic_muscle: its stop_damping instead",
+            ""});
 }
 
 double jointLimitTorque(double q, double q_dot, double lo, double hi, double stiffness, double damping) {

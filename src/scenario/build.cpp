@@ -14,12 +14,13 @@ std::unique_ptr<System> buildSystem(const Scenario& sc) {
   // robot's JointLimit, built from the actuator's keys unless robot.joint_limit is given
   ComponentSpec actuators = sc.actuators;
   JointLimitParams limits = sc.joint_limit;
-  // (range, stiffness and damping each the robot's key when given, else the actuator's)
+  // (the range robot.joint_limit when given, else +-joint_limit; stiffness and damping the actuator's
+  // stop_stiffness and stop_damping: the resolved tree, run again, holds both sets of keys)
   if (auto* mp = std::any_cast<PneumaticMuscleParams>(&actuators.params)) {
     mp->end_stops = false;
     if (limits.limit.empty()) limits.limit = {Range{-mp->joint_limit, mp->joint_limit}};
-    if (!sc.source.given("robot.joint_limit_stiffness")) limits.stiffness = mp->stop_stiffness;
-    if (!sc.source.given("robot.joint_limit_damping")) limits.damping = mp->stop_damping;
+    limits.stiffness = mp->stop_stiffness;
+    limits.damping = mp->stop_damping;
   }
   // the actuators' bodies (rotors) first: the model is compiled with them
   actuatorRegistry().at(actuators.tag).install(actuators.params, model, actuator_elements);

@@ -768,16 +768,7 @@ void validate(const Scenario& sc) {
                              sc.joint_limit.limit.size() == 1 ? std::string("the range") : fmt::format("joint {}'s range", j + 1),
                              r.lo, r.hi, mp.joint_limit));
     }
-    // the stop's stiffness and damping: the robot's key or the actuator's, not both
-    for (const auto& [robot_key, muscle_key] : {std::pair{"robot.joint_limit_stiffness", "robot.actuators.stop_stiffness"},
-                                                std::pair{"robot.joint_limit_damping", "robot.actuators.stop_damping"}})
-      if (src.given(robot_key) && src.given(muscle_key))
-        src.fail(robot_key, fmt::format("give the muscles' end stop one value: this or {} (the same stop)", muscle_key));
   }
-  // the stop's stiffness and damping act only with a stop
-  if (sc.joint_limit.limit.empty() && sc.actuators.tag != PneumaticMuscleParams::kTag)
-    for (const char* k : {"robot.joint_limit_stiffness", "robot.joint_limit_damping"})
-      if (src.given(k)) src.fail(k, "not used without robot.joint_limit (none: no end stop)");
   // the controller's own rule for its gait and actuators (control/controller.hpp)
   const GaitEntry& ge = gaitRegistry().at(sc.gait.tag);
   const ControllerEntry& ce = controllerRegistry().at(controllerTag(sc));
@@ -805,6 +796,8 @@ void validate(const Scenario& sc) {
       mismatch("model", "environment.ground.model", "the control-oriented model swims: set environment.ground.model: none");
     if (sc.terrain.enabled || sc.actuators.tag != RigidJoints::kTag || sc.robot.plane != Plane::kHorizontal)
       src.fail("model", "the control-oriented model has no terrain, series elastic actuators or vertical plane");
+    if (!sc.joint_limit.limit.empty())
+      mismatch("model", "robot.joint_limit", "the control-oriented model (paper 001 eqs 14-21) has no joint end stops");
     try {
       ControlOrientedModel check(sc.water.co);
     } catch (const std::invalid_argument& e) {

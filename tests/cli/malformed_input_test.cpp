@@ -174,8 +174,8 @@ std::vector<Case> cases() {
   c.push_back({"joint limit negative", kLimits + "  joint_limit: -0.5\n", {}, "FILE:3: robot.joint_limit: ", "> 0"});
   c.push_back({"joint limit text", kLimits + "  joint_limit: wide\n", {}, "FILE:3: robot.joint_limit: ",
                "expected 'none', a number > 0"});
-  c.push_back({"joint limit stiffness without a limit", kLimits + "  joint_limit_stiffness: 50\n", {},
-               "FILE:3: robot.joint_limit_stiffness: ", "not used without robot.joint_limit"});
+  c.push_back({"joint limit on the control-oriented model", kCo + "    gait_scale: 0.07\ngait: {type: sinusoid}\nrobot:\n  joint_limit: 0.5\n", {},
+               "FILE:8: robot.joint_limit: ", "no joint end stops"});
   c.push_back({"--set joint limit reversed", "name: x\n", {"--set", "robot.joint_limit=[1, 0]"},
                "--set: robot.joint_limit: ", "lo must be below hi"});
 

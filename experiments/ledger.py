@@ -40,6 +40,12 @@ TOLERANCES = {
     "000_stair_speed": ("rel", 0.10, False),
     "000_kc_gain": ("rel", 0.25, True),
     "000_best_kc": ("abs", 1.0, False),
+    "000_sweep_climbed": ("info", None, False),
+    "000_spread_climbed": ("all", None, False),
+    "000_spread_speed": ("rel", 0.10, False),
+    "000_spread_gain": ("rel", 0.25, True),
+    "000_spread_best_kc": ("abs", 1.0, False),
+    "000_spread_sd": ("info", None, False),
     "001_coefficient": ("digits", None, False),
     "001_prop": ("all", None, False),
     "002_energy": ("rel", 0.10, False),
@@ -147,13 +153,20 @@ class Runner:
         self.tasks[name] = ["sweep", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name)] + \
                            [x for g in grids for x in ("--grid", g)] + [x for s in sets for x in ("--set", s)]
 
+    def search(self, name, scenario, args, sets=()):
+        if not self.wanted(name):
+            return
+        self.tasks[name] = ["search", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name)] + \
+                           list(args) + [x for s in sets for x in ("--set", s)]
+
     def execute(self):
         start = time.time()
         done, failed = 0, {}
         def one(name):
             t0 = time.time()
             folder = os.path.join(self.out, name)
-            if self.reuse and any(os.path.exists(os.path.join(folder, f)) for f in ("summary.json", "results.csv")):
+            if self.reuse and any(os.path.exists(os.path.join(folder, f)) for f in ("summary.json", "results.csv",
+                                                                                      "search.json")):
                 return name, 0, [], 0.0
             r = subprocess.run([self.exe] + self.tasks[name], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                                text=True)
@@ -176,6 +189,11 @@ class Runner:
     def metric(self, name, key):
         s = self.summary(name)
         return None if s is None or not s.get("completed", True) else s["metrics"][key]
+
+    def searched(self, name):
+        if name in self.failed or name not in self.tasks:
+            return None
+        return json.load(open(os.path.join(self.out, name, "search.json")))
 
     def trajectory(self, name):
         return list(csv.DictReader(open(os.path.join(self.out, name, "trajectory.csv"))))
@@ -201,7 +219,21 @@ def negPeak(rows, col, t0=4.0, period=2.0):
 # ---- the experiments ------------------------------------------------------------
 LINK_LENGTHS = (0.07, 0.14)
 TORQUE_WAVE_LIMIT_RAD = 1.0471975511965976  # 60 deg: the ledger's stated limit for paper 004's torque wave
-STAIR_END_M = 0.47 + 0.11  # paper000_stair.yaml: the stair's far edge
+# paper 000 contact readings (sec. 2.3): the face that measures the depth, where friction acts
+P000_CONTACT = {"nearest_point": [],
+                "entry_point": ["environment.terrain.contact.face=entry"],
+                "nearest_com": ["environment.terrain.contact.friction_at=com"],
+                "entry_com": ["environment.terrain.contact.face=entry", "environment.terrain.contact.friction_at=com"]}
+P000_CONTACT_TEXT = {"nearest_point": "nearest face, friction at the contact point",
+                     "entry_point": "entry face, friction at the contact point",
+                     "nearest_com": "nearest face, friction at the link CoM",
+                     "entry_com": "entry face, friction at the link CoM"}
+# the k_c sweep's spread: 3 stair positions (paper: 5 cm ahead of the head, +-2 cm) x 3 starting phases
+# (0, 1/3, 2/3 of a cycle), on a coarse k_c grid that holds the paper's 0 and 10.1
+P000_SPREAD_GRIDS = ["controller.k_c=[0,2.5,5,7.5,10.1,12.5,15]",
+                     "environment.terrain.stair.x0=[0.45,0.47,0.49]",
+                     "gait.phase=[0,2.0943951023931953,4.1887902047863905]"]
+P000_SPREAD_QUICK = ["controller.k_c=[0,10.1]", "environment.terrain.stair.x0=[0.45,0.49]", "gait.phase=[0,3.14159]"]
 P001_GRIDS = {"alpha": "gait.alpha=0.0872664626:1.0471975512:0.0872664626",
               "omega": "gait.omega=0.5235987756:3.6651914292:0.5235987756",
               "delta": "gait.delta=0.1745329252:1.5707963268:0.1745329252"}
@@ -223,12 +255,20 @@ def plan(r, quick):
     short = ["run.duration=6"] if quick else []
     for L in LINK_LENGTHS:
         ll = [f"robot.link_length={L}"]
-        r.run(f"p000_flat_{L}", "paper000_flat.yaml", ll + short)
-        r.run(f"p000_flat040_{L}", "paper000_flat_mu040.yaml", ll + short)
-        r.run(f"p000_stair0_{L}", "paper000_stair.yaml", ll + ["controller.k_c=0"] + short)
-        r.run(f"p000_stair10_{L}", "paper000_stair.yaml", ll + ["controller.k_c=10.1"] + short)
+        for mode, cs in P000_CONTACT.items():
+            tag = "" if mode == "nearest_point" else "_" + mode
+            r.run(f"p000_flat_{L}{tag}", "paper000_flat.yaml", ll + cs + short)
+            r.run(f"p000_flat040_{L}{tag}", "paper000_flat_mu040.yaml", ll + cs + short)
+            r.run(f"p000_stair0_{L}{tag}", "paper000_stair.yaml", ll + cs + ["controller.k_c=0"] + short)
+            r.run(f"p000_stair10_{L}{tag}", "paper000_stair.yaml", ll + cs + ["controller.k_c=10.1"] + short)
         r.sweep(f"p000_kc_{L}", "paper000_stair.yaml", ["controller.k_c=0:15:1.5" if quick else "controller.k_c=0:15:0.1"],
                 ll + short)
+        r.sweep(f"p000_kcspread_{L}", "paper000_stair.yaml", P000_SPREAD_QUICK if quick else P000_SPREAD_GRIDS,
+                ll + short)
+        # golden section on k_c for the best climbing speed (a run that does not climb has none: never the best)
+        r.search(f"p000_search_{L}", "paper000_stair.yaml",
+                 ["--key", "controller.k_c", "--bracket", "0,15", "--maximise", "climbing_speed_m_per_s",
+                  "--tol", "2" if quick else "0.2"], ll + short)
     grids = P001_QUICK if quick else P001_GRIDS
     for m, (sc, sets) in P001_MODELS.items():
         shape = ["gait.pattern=[lateral_undulation,eel_like]"]
@@ -287,34 +327,108 @@ def coefficients(test_bin):
     return {w[1]: float(w[2]) for w in (line.split() for line in out.splitlines()) if w and w[0] == "ledger_coefficient"}
 
 
+def p000ModeRows(r, L, mode):
+    """Paper 000 flat speed, friction effect and stair under one contact reading (sec. 2.3) and link length."""
+    out = []
+    tag = "" if mode == "nearest_point" else "_" + mode
+    rd = f"link_length {L} m; {P000_CONTACT_TEXT[mode]}"
+    v = {k: r.metric(f"p000_{k}_{L}{tag}", "forward_velocity_m_per_s") for k in ("flat", "flat040")}
+    cm = {k: (None if x is None else 100 * x) for k, x in v.items()}
+    out.append(row("000", "sec. 4.1", "flat-ground speed, mu 0.82", "cm/s", 2.18, cm["flat"], rd, "000_flat_speed"))
+    eff = None if None in (cm["flat"], cm["flat040"]) else 100 * (cm["flat"] / cm["flat040"] - 1)
+    out.append(row("000", "sec. 4.1", "speed change, mu 0.40 -> 0.82", "%", 13.7, eff, rd, "000_friction_speed"))
+    tq = None
+    if None not in (v["flat"], v["flat040"]):
+        n82 = negPeak(r.trajectory(f"p000_flat_{L}{tag}"), "spring_tau_5_Nm")
+        n40 = negPeak(r.trajectory(f"p000_flat040_{L}{tag}"), "spring_tau_5_Nm")
+        tq = 100 * (abs(n40) / abs(n82) - 1)
+    out.append(row("000", "Fig. 6", "head spring torque peak change, mu 0.82 -> 0.40", "%", 16.3, tq, rd,
+                   "000_friction_torque"))
+    st = {k: r.summary(f"p000_{k}_{L}{tag}") for k in ("stair0", "stair10")}
+    m = {k: (None if x is None or not x.get("completed", True) else x["metrics"]) for k, x in st.items()}
+    climbed = None if m["stair10"] is None else m["stair10"]["climbed"]
+    out.append(row("000", "sec. 4.2", "stair climbed, k_c 10.1", "", True, climbed, rd, "000_stair_climbed"))
+    def why(k):
+        if m[k] is None:
+            return "run failed"
+        t = m[k]["stuck_time_s"]
+        return "not climbed" + ("" if t is None else f" (stuck from t = {t:.3g} s)")
+    sp = {k: (None if m[k] is None or m[k]["climbing_speed_m_per_s"] is None else 100 * m[k]["climbing_speed_m_per_s"])
+          for k in m}
+    out.append(row("000", "sec. 4.2", "mean speed over the stair run, k_c 10.1", "cm/s", 2.13, sp["stair10"], rd,
+                   "000_stair_speed", note=why("stair10")))
+    gain = None if None in (sp["stair0"], sp["stair10"]) else 100 * (sp["stair10"] / sp["stair0"] - 1)
+    note = "; ".join(f"k_c {'0' if k == 'stair0' else '10.1'} {why(k)}" for k in m if sp[k] is None)
+    out.append(row("000", "Fig. 9", "speed gain of k_c 10.1 over k_c 0", "%", 24.8, gain, rd, "000_kc_gain",
+                   note=note))
+    return out
+
+
+def p000SpreadRows(r, L):
+    """The k_c sweep over 3 stair positions x 3 starting phases: mean and spread (nearest face, contact point)."""
+    out = []
+    rd = (f"link_length {L} m; {P000_CONTACT_TEXT['nearest_point']}; mean over stair x0 in {{0.45, 0.47, 0.49}} m "
+          "x starting phase in {0, 1/3, 2/3} cycle")
+    rows_ = r.results(f"p000_kcspread_{L}")
+    by = {}
+    for x in rows_ or []:
+        by.setdefault(float(x["controller.k_c"]), {})[(x["environment.terrain.stair.x0"], x["gait.phase"])] = \
+            float(x["climbing_speed_m_per_s"]) if x.get("climbed") == "1" else None
+    def stats(vals):
+        vals = [v for v in vals if v is not None]
+        if not vals:
+            return None, None
+        mean = sum(vals) / len(vals)
+        return mean, (sum((v - mean) ** 2 for v in vals) / (len(vals) - 1)) ** 0.5 if len(vals) > 1 else 0.0
+    k10 = by.get(10.1)
+    held = None if k10 is None else (sum(1 for v in k10.values() if v is not None), len(k10))
+    out.append(row("000", "sec. 4.2", "stair climbed at k_c 10.1, every stair position and phase", "cases", "holds",
+                   held, rd, "000_spread_climbed"))
+    mean, sd = stats(list(k10.values())) if k10 else (None, None)
+    out.append(row("000", "sec. 4.2", "mean climbing speed at k_c 10.1 (climbing cases)", "cm/s", 2.13,
+                   None if mean is None else 100 * mean, rd, "000_spread_speed", note="no case climbed"))
+    out.append(row("000", "sec. 4.2", "standard deviation of that speed over the cases", "cm/s", "none printed",
+                   None if sd is None else 100 * sd, rd, "000_spread_sd", note="no case climbed"))
+    gains = []
+    if k10 and 0.0 in by:
+        for case, v10 in k10.items():
+            v0 = by[0.0].get(case)
+            if v10 is not None and v0 is not None:
+                gains.append(100 * (v10 / v0 - 1))
+    gmean, gsd = stats(gains)
+    out.append(row("000", "Fig. 9", "mean gain of k_c 10.1 over k_c 0 (cases where both climbed)", "%", 24.8, gmean,
+                   rd, "000_spread_gain", note="no case where both climbed"))
+    out.append(row("000", "Fig. 9", "standard deviation of that gain over the cases", "%", "none printed", gsd, rd,
+                   "000_spread_sd", note="no case where both climbed"))
+    # the mean curve: a case that does not climb counts as speed 0 over the stair
+    curve = {k: sum(v or 0.0 for v in c.values()) / len(c) for k, c in by.items()}
+    best = max(curve, key=curve.get) if curve and max(curve.values()) > 0 else None
+    out.append(row("000", "Fig. 9", "best k_c of the mean curve (a case not climbing counts 0)", "", 10.1, best, rd,
+                   "000_spread_best_kc", note="no case climbed"))
+    return out
+
+
 def rows(r, test_bin):
     out = []
     # paper 000
     for L in LINK_LENGTHS:
-        rd = f"link_length {L} m"
-        v = {k: r.metric(f"p000_{k}_{L}", "forward_velocity_m_per_s") for k in ("flat", "flat040", "stair0", "stair10")}
-        cm = {k: (None if x is None else 100 * x) for k, x in v.items()}
-        out.append(row("000", "sec. 4.1", "flat-ground speed, mu 0.82", "cm/s", 2.18, cm["flat"], rd, "000_flat_speed"))
-        eff = None if None in (cm["flat"], cm["flat040"]) else 100 * (cm["flat"] / cm["flat040"] - 1)
-        out.append(row("000", "sec. 4.1", "speed change, mu 0.40 -> 0.82", "%", 13.7, eff, rd, "000_friction_speed"))
-        tq = None
-        if None not in (v["flat"], v["flat040"]):
-            n82 = negPeak(r.trajectory(f"p000_flat_{L}"), "spring_tau_5_Nm")
-            n40 = negPeak(r.trajectory(f"p000_flat040_{L}"), "spring_tau_5_Nm")
-            tq = 100 * (abs(n40) / abs(n82) - 1)
-        out.append(row("000", "Fig. 6", "head spring torque peak change, mu 0.82 -> 0.40", "%", 16.3, tq, rd,
-                       "000_friction_torque"))
-        climbed = None
-        if v["stair10"] is not None:
-            climbed = float(r.trajectory(f"p000_stair10_{L}")[-1]["base_x_m"]) > STAIR_END_M
-        out.append(row("000", "sec. 4.2", "stair climbed, k_c 10.1", "", True, climbed, rd, "000_stair_climbed"))
-        out.append(row("000", "sec. 4.2", "mean speed over the stair run, k_c 10.1", "cm/s", 2.13,
-                       cm["stair10"] if climbed else None, rd, "000_stair_speed", note="not climbed"))
-        gain = None if None in (cm["stair0"], cm["stair10"]) else 100 * (cm["stair10"] / cm["stair0"] - 1)
-        out.append(row("000", "Fig. 9", "speed gain of k_c 10.1 over k_c 0", "%", 24.8, gain, rd, "000_kc_gain"))
+        for mode in P000_CONTACT:
+            out += p000ModeRows(r, L, mode)
+        rd = f"link_length {L} m; {P000_CONTACT_TEXT['nearest_point']}"
         sw = r.results(f"p000_kc_{L}")
-        best = None if sw is None else float(max(sw, key=lambda x: float(x["forward_velocity_m_per_s"]))["controller.k_c"])
-        out.append(row("000", "Fig. 9", "best k_c of the sweep 0..15", "", 10.1, best, rd, "000_best_kc"))
+        climbers = None if sw is None else [x for x in sw if x.get("climbed") == "1"]
+        best = None
+        if climbers:
+            best = float(max(climbers, key=lambda x: float(x["climbing_speed_m_per_s"]))["controller.k_c"])
+        out.append(row("000", "Fig. 9", "best k_c of the sweep 0..15 (climbing runs only)", "", 10.1, best, rd,
+                       "000_best_kc", note="no k_c climbed"))
+        out.append(row("000", "Fig. 9", "runs of the 151-point sweep that climbed the stair", "runs", "all",
+                       None if sw is None else f"{len(climbers)} of {len(sw)}", rd, "000_sweep_climbed"))
+        se = r.searched(f"p000_search_{L}")
+        sb = None if se is None or not se.get("best") else se["best"]["values"]["controller.k_c"]
+        out.append(row("000", "Fig. 9", "best k_c by golden-section search on climbing speed", "", 10.1, sb, rd,
+                       "000_best_kc", note="no evaluated k_c climbed"))
+        out += p000SpreadRows(r, L)
     # paper 001
     co = coefficients(test_bin)
     printed = {"c_t": "0.2639", "c_n": "4.2", "mu_n": "0.3957", "lambda1": "2.2988e-7", "lambda2": "4.3103e-4"}

@@ -36,10 +36,6 @@ def negPeak(rows, col="spring_tau_5_Nm", t0=4.0, period=2.0):
     return sum(full) / len(full)
 
 
-def climbed(rows, x_end_stair):
-    return float(rows[-1]["base_x_m"]) > x_end_stair
-
-
 def headline(exe, out, sets=()):
     """The headline numbers for one parameter set."""
     jobs = {"flat": ("paper000_flat.yaml", []), "flat040": ("paper000_flat_mu040.yaml", []),
@@ -50,7 +46,9 @@ def headline(exe, out, sets=()):
         res = {k: f.result() for k, f in fut.items()}
     v = {k: res[k][0]["metrics"]["forward_velocity_m_per_s"] * 100 for k in res}
     n82, n40 = negPeak(res["flat"][1]), negPeak(res["flat040"][1])
-    stair_end = 0.47 + 0.11
+    # a stair run that does not get over the stair has no climbing speed (summary.json: climbed, stuck_time_s)
+    m = {k: res[k][0]["metrics"] for k in ("stair0", "stair10")}
+    sp = {k: None if m[k]["climbing_speed_m_per_s"] is None else 100 * m[k]["climbing_speed_m_per_s"] for k in m}
     return {
         "flat_speed_cm_s": v["flat"],
         "flat_speed_mu040_cm_s": v["flat040"],
@@ -58,11 +56,13 @@ def headline(exe, out, sets=()):
         "head_spring_neg_peak_mu082_Nm": n82,
         "head_spring_neg_peak_mu040_Nm": n40,
         "friction_neg_peak_change_pct": 100 * (abs(n40) / abs(n82) - 1),
-        "stair_speed_kc0_cm_s": v["stair0"],
-        "stair_speed_kc10_1_cm_s": v["stair10"],
-        "stair_kc_gain_pct": 100 * (v["stair10"] / v["stair0"] - 1),
-        "stair_climbed_kc0": climbed(res["stair0"][1], stair_end),
-        "stair_climbed_kc10_1": climbed(res["stair10"][1], stair_end),
+        "stair_speed_kc0_cm_s": sp["stair0"],
+        "stair_speed_kc10_1_cm_s": sp["stair10"],
+        "stair_kc_gain_pct": None if None in sp.values() else 100 * (sp["stair10"] / sp["stair0"] - 1),
+        "stair_climbed_kc0": m["stair0"]["climbed"],
+        "stair_climbed_kc10_1": m["stair10"]["climbed"],
+        "stair_stuck_time_kc0_s": m["stair0"]["stuck_time_s"],
+        "stair_stuck_time_kc10_1_s": m["stair10"]["stuck_time_s"],
     }
 
 
@@ -80,14 +80,23 @@ def main():
                         "--out", sw], check=True, stdout=subprocess.DEVNULL)
         rows = list(csv.DictReader(open(os.path.join(sw, "results.csv"))))
         with open(os.path.join(out, "fig9_kc_vs_speed.csv"), "w") as f:
-            f.write("k_c,mean_forward_speed_m_per_s\n")
+            f.write("k_c,climbed,stuck_time_s,mean_forward_speed_m_per_s,climbing_speed_m_per_s\n")
             for r in rows:
-                f.write(f"{r['controller.k_c']},{r['forward_velocity_m_per_s']}\n")
-        best = max(rows, key=lambda r: float(r["forward_velocity_m_per_s"]))
-        result["kc_sweep"] = {"best_k_c": float(best["controller.k_c"]),
-                              "best_speed_cm_s": 100 * float(best["forward_velocity_m_per_s"]),
-                              "speed_kc0_cm_s": 100 * float(rows[0]["forward_velocity_m_per_s"]),
+                f.write(f"{r['controller.k_c']},{r['climbed']},{r['stuck_time_s']},{r['forward_velocity_m_per_s']},"
+                        f"{r['climbing_speed_m_per_s']}\n")
+        # only runs that got over the stair have a climbing speed; the best is among them
+        climbers = [r for r in rows if r["climbed"] == "1"]
+        best = max(climbers, key=lambda r: float(r["climbing_speed_m_per_s"])) if climbers else None
+        result["kc_sweep"] = {"runs": len(rows), "climbed": len(climbers),
+                              "best_k_c": None if best is None else float(best["controller.k_c"]),
+                              "best_speed_cm_s": None if best is None else 100 * float(best["climbing_speed_m_per_s"]),
                               "paper_best_k_c": 10.1}
+        # golden-section search on k_c for the climbing speed (runs that do not climb score worst)
+        se = os.path.join(out, "kc_search")
+        subprocess.run([exe, "search", os.path.join(HERE, "paper000_stair.yaml"), "--key", "controller.k_c",
+                        "--bracket", "0,15", "--maximise", "climbing_speed_m_per_s", "--tol", "0.2", "--out", se],
+                       check=True, stdout=subprocess.DEVNULL)
+        result["kc_search"] = json.load(open(os.path.join(se, "search.json"))).get("best")
     if "--sensitivity" in sys.argv:
         # values the paper leaves out, halved and doubled
         base = {"robot.link_inertia": 0.1 * 0.07 ** 2 / 12, "robot.actuators.rotor_inertia": 2.5e-7,
@@ -111,9 +120,9 @@ def main():
         b = result["snakesim"]
         print("| value | factor | " + " | ".join(cols) + " |")
         print("|---|---|" + "---|" * len(cols))
-        print("| baseline | 1 | " + " | ".join(f"{b[c]:.3g}" for c in cols) + " |")
+        print("| baseline | 1 | " + " | ".join("-" if b[c] is None else f"{b[c]:.3g}" for c in cols) + " |")
         for s in sens:
-            print(f"| {s['key']} | {s['factor']} | " + " | ".join(f"{s[c]:.3g}" if c in s else "-" for c in cols) + " |")
+            print(f"| {s['key']} | {s['factor']} | " + " | ".join(f"{s[c]:.3g}" if s.get(c) is not None else "-" for c in cols) + " |")
     json.dump(result, open(os.path.join(out, "paper000_summary.json"), "w"), indent=2)
     print(json.dumps({k: v for k, v in result.items() if k != "sensitivity"}, indent=2))
 

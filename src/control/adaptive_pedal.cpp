@@ -1,6 +1,8 @@
 // Adaptive pedal-wave control (paper 000 eqs 33-35).
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "builtin.hpp"
 #include "snakesim/control/adaptive_gait.hpp"
 
@@ -70,6 +72,18 @@ bool AdaptivePedalController::apply(const Model& m, Data& data, int o) const {
                                     p_.motor.tau_limit);
   }
   return false;
+}
+
+void AdaptivePedalController::outputColumns(const Model& /*model*/, std::vector<std::string>& names) const {
+  for (int j = 1; j <= njoint_; ++j) names.push_back(fmt::format("Pi_{}_rad", j));
+  for (int j = 1; j <= njoint_; ++j) names.push_back(fmt::format("Pi_dev_{}_rad", j));
+}
+
+void AdaptivePedalController::outputValues(const Model& /*model*/, const Data& data, int o,
+                                           std::vector<double>& out) const {
+  // paper 000 eq 35's state Pi, then its deviation from the nominal Pi_n
+  for (int j = 0; j < njoint_; ++j) out.push_back(data.act[o + j]);
+  for (int j = 0; j < njoint_; ++j) out.push_back(data.act[o + j] - nominalSpatialFrequency(j));
 }
 
 ControllerEntry adaptivePedalEntry() {

@@ -23,10 +23,9 @@ double contactFrictionForce(double v_t, double f_n, const ContactParams& p) {
 namespace {
 
 // Adds the contact of the link point on the axis at a_W (link coords a_L)
-// against boundary point bp, if it penetrates.
-void addContact(const Model& model, const Data& data, int link, const Vec2& a_W, const BoundaryPoint& bp,
-                const ContactParams& p, ContactSet& out) {
-  const double depth = p.radius - bp.signed_distance;
+// with terrain outward normal `normal` and penetration `depth`, if it penetrates.
+void addContact(const Model& model, const Data& data, int link, const Vec2& a_W, const Vec2& normal, double depth,
+                int face, const ContactParams& p, ContactSet& out) {
   if (!(depth > 0.0)) return;
   if (out.n >= kMaxContacts) {
     ++out.dropped;
@@ -36,20 +35,86 @@ void addContact(const Model& model, const Data& data, int link, const Vec2& a_W,
   const Transform2& X = data.X_world[b];
   ContactPoint& c = out.c[out.n++];
   c.link = link;
-  c.normal_W = bp.normal;
+  c.face = face;
+  c.normal_W = normal;
   c.depth = depth;
   // the material point of the link surface nearest the terrain
-  c.p_W = a_W - p.radius * bp.normal;
+  c.p_W = a_W - p.radius * normal;
   c.p_L = X.rotateInverse(c.p_W - X.r);
   // its velocity: v_o + w x p in link axes, then world axes
   const Vec3& V = data.V[b];
   c.v_W = X.rotate(Vec2(V[1] - V[0] * c.p_L.y(), V[2] + V[0] * c.p_L.x()));
-  c.depth_rate = -bp.normal.dot(c.v_W);
+  c.depth_rate = -normal.dot(c.v_W);
   // paper 000 eqs 29-30 in the terrain's (normal, tangent) frame, then world axes
-  const Vec2 t(bp.normal.y(), -bp.normal.x());
+  const Vec2 t(normal.y(), -normal.x());
   c.f_n = contactNormalForce(c.depth, c.depth_rate, p);
-  c.f_t = contactFrictionForce(t.dot(c.v_W), c.f_n, p);
-  c.F_W = c.f_n * bp.normal + c.f_t * t;
+  if (p.friction_at == ContactParams::FrictionAt::kContactPoint) {
+    c.p_t_L = c.p_L;
+    c.f_t = contactFrictionForce(t.dot(c.v_W), c.f_n, p);
+  } else {
+    // paper 000 sec. 2.3: friction "exerted on the centre of mass of each link", against the CoM's slip
+    const Vec2& com = model.com[b];
+    c.p_t_L = com;
+    const Vec2 v_com_W = X.rotate(Vec2(V[1] - V[0] * com.y(), V[2] + V[0] * com.x()));
+    c.f_t = contactFrictionForce(t.dot(v_com_W), c.f_n, p);
+  }
+  c.F_W = c.f_n * normal + c.f_t * t;
+}
+
+// face = nearest: the normal and depth of the closest boundary point
+void addNearest(const Model& model, const Data& data, int link, const Vec2& a_W, const BoundaryPoint& bp,
+                const ContactParams& p, ContactSet& out) {
+  addContact(model, data, link, a_W, bp.normal, p.radius - bp.signed_distance, bp.edge, p, out);
+}
+
+constexpr int kMemoryPerSlot = 3;  // face index (NaN: none), previous x, previous y
+constexpr int kSlotsPerLink = 3;   // tail end A, centre, head end B
+
+int slotOf(int link, int which, int polygon, int npolygon) { return (link * kSlotsPerLink + which) * npolygon + polygon; }
+
+// face = entry (paper 000 sec. 2.3, each face its own frame OX'Z'): the
+// depth below the face the point entered through, remembered in its slot
+void addEntry(const Model& model, const Data& data, const Terrain& terrain, int k, int link, int slot,
+              const Vec2& a_W, const ContactParams& p, const double* memory, double* memory_next, ContactSet& out) {
+  const BoundaryPoint bp = terrain.closest(k, a_W);
+  const bool touching = p.radius - bp.signed_distance > 0.0;
+  int face = -1;
+  Vec2 prev(std::nan(""), std::nan(""));
+  if (memory) {
+    const double* m = memory + kMemoryPerSlot * slot;
+    if (std::isfinite(m[0])) face = static_cast<int>(m[0]);
+    prev = Vec2(m[1], m[2]);
+  }
+  if (!touching) {
+    face = -1;
+  } else {
+    // a point that has left its face's half-plane loses that face's frame
+    if (face >= 0 && !(p.radius - terrain.faceDistance(k, face, a_W) > 0.0)) face = -1;
+    // coming into contact: the face the path from the previous position crossed, else the nearest edge
+    if (face < 0) {
+      face = terrain.entryEdge(k, prev, a_W, p.radius);
+      if (face < 0 || !(p.radius - terrain.faceDistance(k, face, a_W) > 0.0)) face = bp.edge;
+    }
+  }
+  if (memory_next) {
+    double* m = memory_next + kMemoryPerSlot * slot;
+    m[0] = face >= 0 ? static_cast<double>(face) : std::nan("");
+    m[1] = a_W.x();
+    m[2] = a_W.y();
+  }
+  if (face < 0) return;
+  // paper 000 eq 29's depth delta = -Z' in the entered face's frame
+  addContact(model, data, link, a_W, terrain.polygons()[k].edge_normal[face],
+             p.radius - terrain.faceDistance(k, face, a_W), face, p, out);
+}
+
+// a slot out of reach of its polygon: no face, its position remembered
+void forgetSlot(int slot, const Vec2& a_W, double* memory_next) {
+  if (!memory_next) return;
+  double* m = memory_next + kMemoryPerSlot * slot;
+  m[0] = std::nan("");
+  m[1] = a_W.x();
+  m[2] = a_W.y();
 }
 
 bool boxesOverlap(const Vec2& lo1, const Vec2& hi1, const Vec2& lo2, const Vec2& hi2) {
@@ -58,33 +123,49 @@ bool boxesOverlap(const Vec2& lo1, const Vec2& hi1, const Vec2& lo2, const Vec2&
 
 }  // namespace
 
+int contactMemorySize(const Model& model, const Terrain& terrain) {
+  return kMemoryPerSlot * kSlotsPerLink * model.nlink * static_cast<int>(terrain.polygons().size());
+}
+
 void findContacts(const Model& model, const Data& data, const Terrain& terrain, const ContactParams& p,
-                  ContactSet& out) {
+                  ContactSet& out, const double* memory, double* memory_next) {
   out.n = 0;
   out.dropped = 0;
   const int np = static_cast<int>(terrain.polygons().size());
   const Vec2 pad(p.radius, p.radius);
+  const bool entry = p.face == ContactParams::Face::kEntry;
   for (int i = 0; i < model.nlink; ++i) {
     const int b = model.link_body[i];
     const double L = model.link_length[i];
     const Transform2& X = data.X_world[b];
     const Vec2 A = X.r;                                // proximal joint (tail side)
     const Vec2 B = X.transformPoint(Vec2(L, 0.0));     // distal end
+    const Vec2 mid = 0.5 * (A + B);
     const Vec2 lo = A.cwiseMin(B) - pad, hi = A.cwiseMax(B) + pad;
+    const Vec2* ends[kSlotsPerLink] = {&A, &mid, &B};
     for (int k = 0; k < np; ++k) {
       const TerrainPolygon& P = terrain.polygons()[k];
-      if (!boxesOverlap(lo, hi, P.box_min, P.box_max)) continue;
+      if (!boxesOverlap(lo, hi, P.box_min, P.box_max)) {
+        if (entry)
+          for (int w = 0; w < kSlotsPerLink; ++w) forgetSlot(slotOf(i, w, k, np), *ends[w], memory_next);
+        continue;
+      }
+      // the candidate points of the mode: (slot, point)
+      auto point = [&](int w) {
+        const Vec2& a_W = *ends[w];
+        if (entry) addEntry(model, data, terrain, k, i, slotOf(i, w, k, np), a_W, p, memory, memory_next, out);
+        else addNearest(model, data, i, a_W, terrain.closest(k, a_W), p, out);
+      };
       if (p.mode == ContactParams::Mode::kPoints2N1) {
         // paper 000: link centre and distal joint (head tip for the last link), plus the tail tip
-        const Vec2 mid = 0.5 * (A + B);
-        addContact(model, data, i, mid, terrain.closest(k, mid), p, out);
-        addContact(model, data, i, B, terrain.closest(k, B), p, out);
-        if (i == 0) addContact(model, data, i, A, terrain.closest(k, A), p, out);
+        point(1);
+        point(2);
+        if (i == 0) point(0);
         continue;
       }
       // exact: faces are deepest at the link's ends
-      addContact(model, data, i, A, terrain.closest(k, A), p, out);
-      addContact(model, data, i, B, terrain.closest(k, B), p, out);
+      point(0);
+      point(2);
       // corners: the axis point nearest each exposed vertex, inside the link
       const Vec2 AB = B - A;
       constexpr double kEndExclusion = 1e-9;
@@ -99,7 +180,7 @@ void findContacts(const Model& model, const Data& data, const Terrain& terrain, 
         // a corner contact only where the corner itself is the nearest terrain
         constexpr double kSameVertex = 1e-9;
         if ((bp.point - Vx).norm() > kSameVertex) continue;
-        addContact(model, data, i, C, bp, p, out);
+        addContact(model, data, i, C, bp.normal, p.radius - bp.signed_distance, -1, p, out);
       }
     }
   }
@@ -117,15 +198,38 @@ TerrainContact::TerrainContact(Terrain terrain, ContactParams params)
     throw std::invalid_argument("contact: exact mode needs a link radius > 0");
 }
 
+int TerrainContact::numMemory(const Model& model) const {
+  return params_.face == ContactParams::Face::kEntry ? contactMemorySize(model, terrain_) : 0;
+}
+
+void TerrainContact::initialMemory(const Model& model, double* memory) const {
+  // no face entered and no previous position yet
+  for (int j = 0; j < numMemory(model); ++j) memory[j] = std::nan("");
+}
+
+const double* TerrainContact::memoryOf(const Model& model, const Data& data) const {
+  const int n = numMemory(model);
+  if (n == 0 || data.memory.size() < memoryOffset() + n) return nullptr;
+  return data.memory.data() + memoryOffset();
+}
+
 void TerrainContact::apply(const Model& model, Data& data, int /*act_offset*/) const {
   ContactSet cs;
-  findContacts(model, data, terrain_, params_, cs);
+  // face = entry: the faces entered, read and updated in place
+  double* mem = memoryOf(model, data) ? data.memory.data() + memoryOffset() : nullptr;
+  findContacts(model, data, terrain_, params_, cs, mem, mem);
   for (int j = 0; j < cs.n; ++j) {
     const ContactPoint& c = cs.c[j];
     const int b = model.link_body[c.link];
     // force at a point as a wrench at the link origin, link axes
     const Vec2 F_L = data.X_world[b].rotateInverse(c.F_W);
-    data.f_ext[b] += wrenchAtOrigin(c.p_L, F_L);
+    if (params_.friction_at == ContactParams::FrictionAt::kContactPoint) {
+      data.f_ext[b] += wrenchAtOrigin(c.p_L, F_L);
+      continue;
+    }
+    // friction at the CoM: the normal part at the contact point, the tangential part at the CoM
+    const Vec2 n_L = data.X_world[b].rotateInverse(c.f_n * c.normal_W);
+    data.f_ext[b] += wrenchAtOrigin(c.p_L, n_L) + wrenchAtOrigin(c.p_t_L, F_L - n_L);
   }
 }
 
@@ -145,7 +249,7 @@ void TerrainContact::outputColumns(const Model& /*model*/, std::vector<std::stri
 void TerrainContact::outputValues(const Model& model, const Data& data, int /*act_offset*/,
                                   std::vector<double>& out) const {
   ContactSet cs;
-  findContacts(model, data, terrain_, params_, cs);
+  findContacts(model, data, terrain_, params_, cs, memoryOf(model, data));
   double fn = 0.0;
   Vec2 F = Vec2::Zero();
   for (int j = 0; j < cs.n; ++j) {
@@ -170,7 +274,7 @@ void TerrainContact::outputValues(const Model& model, const Data& data, int /*ac
 
 double TerrainContact::elasticEnergy(const Model& model, const Data& data) const {
   ContactSet cs;
-  findContacts(model, data, terrain_, params_, cs);
+  findContacts(model, data, terrain_, params_, cs, memoryOf(model, data));
   double E = 0.0;
   for (int j = 0; j < cs.n; ++j) E += 0.5 * params_.k * cs.c[j].depth * cs.c[j].depth;
   return E;
@@ -185,6 +289,13 @@ void describe(Archive& a, ContactParams& p) {
   enumeration(a, "mode", p.mode,
               {{"points_2n1", ContactParams::Mode::kPoints2N1}, {"exact", ContactParams::Mode::kExact}},
               {"", "points_2n1: paper 000's 2N+1 candidate points; exact: each link a capsule", "paper 000 sec. 2.3"});
+  enumeration(a, "face", p.face, {{"nearest", ContactParams::Face::kNearest}, {"entry", ContactParams::Face::kEntry}},
+              {"", "nearest: depth and normal from the closest face; entry: from the face the point entered through "
+                   "(each face its own frame OX'Z', tracked from the previous step)", "paper 000 sec. 2.3"});
+  enumeration(a, "friction_at", p.friction_at,
+              {{"contact_point", ContactParams::FrictionAt::kContactPoint}, {"com", ContactParams::FrictionAt::kCom}},
+              {"", "contact_point: friction acts where the contact is; com: on the link's centre of mass, against "
+                   "its slip", "paper 000 sec. 2.3"});
   if (p.mode == ContactParams::Mode::kExact && p.radius == 0.0) p.radius = 0.01;
   a.number("radius", p.radius, Bound::kNonNegative,
            {"m", "link radius (exact mode: > 0, default 0.01; points: disc radius, default 0)", ""});

@@ -117,6 +117,7 @@ BoundaryPoint Terrain::closest(int k, const Vec2& x) const {
       best.point = q;
       best.vertex = t <= 0.0 ? static_cast<int>(i) : (t >= 1.0 ? static_cast<int>((i + 1) % n) : -1);
       best.normal = P.edge_normal[i];
+      best.edge = static_cast<int>(i);
     }
   }
   const bool in = inside(k, x);
@@ -125,6 +126,38 @@ BoundaryPoint Terrain::closest(int k, const Vec2& x) const {
   // at a vertex the normal is radial (outward), inside an edge it is the edge normal
   constexpr double kTiny = 1e-12;
   if (best.vertex >= 0 && dist > kTiny) best.normal = (in ? (best.point - x) : (x - best.point)) / dist;
+  return best;
+}
+
+double Terrain::faceDistance(int k, int e, const Vec2& x) const {
+  const TerrainPolygon& P = polygons_[k];
+  return P.edge_normal[e].dot(x - P.vertices[e]);
+}
+
+int Terrain::entryEdge(int k, const Vec2& from, const Vec2& to, double offset) const {
+  if (!from.allFinite()) return -1;
+  const TerrainPolygon& P = polygons_[k];
+  const size_t n = P.vertices.size();
+  int best = -1;
+  double best_s = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& a = P.vertices[i];
+    const Vec2 ab = P.vertices[(i + 1) % n] - a;
+    // heights above the offset face line at both ends of the segment
+    const double h0 = P.edge_normal[i].dot(from - a) - offset;
+    const double h1 = P.edge_normal[i].dot(to - a) - offset;
+    if (!(h0 >= 0.0 && h1 < 0.0)) continue;
+    // where the segment crosses the line, and whether that is on the (widened) edge
+    const double s = h0 / (h0 - h1);
+    const Vec2 y = from + s * (to - from);
+    const double len = ab.norm();
+    const double u = (y - a).dot(ab) / len;
+    if (u < -offset || u > len + offset) continue;
+    if (s < best_s) {
+      best_s = s;
+      best = static_cast<int>(i);
+    }
+  }
   return best;
 }
 

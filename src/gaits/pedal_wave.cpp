@@ -14,8 +14,10 @@ namespace {
 // paper 000 eq 34 for joint j (0-based; the paper's j - 1 = j here), phi = -alpha.
 void joint(const PedalWaveGait& g, int j, double t, double eta, double eta_dot, double eta_ddot, JointReference& ref) {
   const double jm1 = static_cast<double>(j);
-  // alpha_j^d = A_p sin(omega t + eta_j (j - 1)) and its rates, eta_j = eta_j(t)
-  const double arg = g.omega * t + eta * jm1;
+  // paper 000 eq 34: alpha_j^d = A_p sin(omega t + eta_j (j - 1) + psi) and its rates, eta_j = eta_j(t)
+  const double arg0 = g.omega * t + eta * jm1;
+  // the starting phase psi, added only where it is set (psi = 0 leaves the arithmetic as it was)
+  const double arg = g.phase == 0.0 ? arg0 : arg0 + g.phase;
   const double arg_dot = g.omega + eta_dot * jm1;
   const double arg_ddot = eta_ddot * jm1;
   const double s = std::sin(arg), c = std::cos(arg);
@@ -53,6 +55,8 @@ void describe(Archive& a, PedalWaveGait& g) {
   std::vector<double> eta = g.eta_joint.empty() ? std::vector<double>{g.eta} : g.eta_joint;
   a.perItem("eta", eta, a.links() - 1, "joint", "", Bound::kAny,
             {"rad", "spatial frequency eta, or eta_j per joint (paper 000: -2.2 pi / 5)", "paper 000 eqs 1, 34"});
+  a.number("phase", g.phase, Bound::kAny,
+           {"rad", "starting phase psi added to every joint's argument (paper 000: none, 0)", "paper 000 eqs 1, 34"});
   if (eta.size() == 1) {
     g.eta = eta[0];
     g.eta_joint.clear();

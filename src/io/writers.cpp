@@ -135,6 +135,7 @@ ojson metricsJson(const Metrics& m) {
   ojson j = ojson::object();
   for (const auto& [name, value] : metricValues(m)) {
     if (name == "gait_cycles") j[name] = m.gait_cycles;
+    else if (name == "climbed") j[name] = std::isnan(value) ? ojson(nullptr) : ojson(value == 1.0);
     else j[name] = jnum(value);
     if (name == "forward_distance_m") {
       j["com_start_m"] = jvec(m.com_start_m);
@@ -175,6 +176,24 @@ ojson summaryJson(const Scenario& scenario, const System& system, const RunResul
       continue;
     }
     if (std::isfinite(v)) continue;
+    // the stair metrics (paper 000 sec. 4.2): why they are null
+    const bool stair_metric = name == "climbed" || name == "climb_time_s" || name == "stuck_time_s" ||
+                              name == "climbing_speed_m_per_s";
+    if (stair_metric) {
+      const Metrics& mm = result.metrics;
+      const StairRule rule;
+      if (std::isnan(mm.climbed)) why[name] = "no stair in the terrain";
+      else if (name == "climb_time_s" || name == "climbing_speed_m_per_s")
+        why[name] = std::isnan(mm.stuck_time_s)
+                        ? "did not get over the stair (tail not past its far edge) by the end of the run"
+                        : fmt::format("did not get over the stair: stuck from t = {} s (CoM x advanced under "
+                                      "{} m in {} s)", formatNumber(mm.stuck_time_s),
+                                      formatNumber(rule.stall_advance_m), formatNumber(rule.stall_window_s));
+      else if (name == "stuck_time_s")
+        why[name] = fmt::format("never stalled (CoM x advanced over {} m within every {} s)",
+                                formatNumber(rule.stall_advance_m), formatNumber(rule.stall_window_s));
+      continue;
+    }
     std::string reason = fmt::format("not finite ({}) over the run to t = {} s", formatNumber(v),
                                      formatNumber(result.metrics.duration_s));
     if (!result.completed) reason += ", the last finite state before the run diverged";

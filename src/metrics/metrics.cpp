@@ -129,7 +129,33 @@ std::vector<std::pair<std::string, double>> metricValues(const Metrics& m) {
           {"mean_square_torque_N2m2", m.mean_square_torque_N2m2},
           {"mean_normal_slip_m_per_s", m.mean_normal_slip_m_per_s},
           {"normal_slip_distance_m", m.normal_slip_distance_m},
-          {"locomotive_efficiency", m.locomotive_efficiency}};
+          {"locomotive_efficiency", m.locomotive_efficiency},
+          {"climbed", m.climbed},
+          {"climb_time_s", m.climb_time_s},
+          {"stuck_time_s", m.stuck_time_s},
+          {"climbing_speed_m_per_s", m.climbing_speed_m_per_s}};
+}
+
+StairCrossing stairCrossing(const std::vector<double>& t, const std::vector<double>& com_x,
+                            const std::vector<double>& tail_x, const StairRule& rule) {
+  StairCrossing c;
+  if (t.empty()) return c;
+  double t_anchor = t[0], x_anchor = com_x[0];
+  for (size_t i = 0; i < t.size(); ++i) {
+    // climbed: the tail tip past the far edge
+    if (!c.climbed && tail_x[i] > rule.x_far) {
+      c.climbed = true;
+      c.climb_time_s = t[i];
+    }
+    // a new anchor wherever the CoM has advanced more than stall_advance_m since the last one
+    if (com_x[i] > x_anchor + rule.stall_advance_m) {
+      t_anchor = t[i];
+      x_anchor = com_x[i];
+    } else if (std::isnan(c.stuck_time_s) && t[i] - t_anchor >= rule.stall_window_s) {
+      c.stuck_time_s = t_anchor;
+    }
+  }
+  return c;
 }
 
 }  // namespace snakesim

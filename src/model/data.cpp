@@ -1,5 +1,7 @@
 #include "snakesim/model/data.hpp"
 
+#include <cmath>
+
 #include <stdexcept>
 #include <string>
 
@@ -33,6 +35,7 @@ Data::Data(const Model& model) {
   qacc_cmd = Eigen::VectorXd::Zero(nv);
   tau_hybrid = Eigen::VectorXd::Zero(nv);
   resizeAct(model.na);
+  resizeMemory(model.nmemory);
 }
 
 Data::Data(int nv, int na, int njoint) {
@@ -66,6 +69,8 @@ void JointReference::resize(int njoint) {
   phi_ddot = Eigen::VectorXd::Zero(njoint);
   tau = Eigen::VectorXd::Zero(njoint);
 }
+
+void Data::resizeMemory(int nmemory) { memory = Eigen::VectorXd::Constant(nmemory, std::nan("")); }
 
 void Data::resizeAct(int na) {
   act = Eigen::VectorXd::Zero(na);

@@ -18,11 +18,14 @@ System::System(Model model, std::vector<std::unique_ptr<ForceElement>> elements,
   // compile: inertia the environment adds (added mass) enters the model once, here
   for (const auto& e : elements_) e->addInertia(model_);
   model_.validate();
-  int na = 0;
+  int na = 0, nmemory = 0;
   for (const auto& e : elements_) {
     act_offset_.push_back(na);
     na += e->numStates(model_);
+    e->setMemoryOffset(nmemory);
+    nmemory += e->numMemory(model_);
   }
+  model_.nmemory = nmemory;
   // the gait, then the controller that runs with it (its entry's rule first)
   if (gait_spec_.tag.empty()) gait_spec_ = NoGait{};
   gait_ = makeGait(gait_spec_, model_);
@@ -94,6 +97,7 @@ void System::setInitialState(Data& data, double t, const Vec3& base_pose, bool j
       data.v[m.rotor_dof[j]] = data.v[m.joint_dof[j]];
     }
   controller_->initialState(m, t, data.act.data() + ctl_offset_);
+  for (const auto& e : elements_) e->initialMemory(m, data.memory.data() + e->memoryOffset());
   if (base_from_momentum) {
     // zero generalised momentum of the base dofs (= zero linear and angular
     // momentum): M_bb v_b = -M_b,rest v_rest
@@ -105,6 +109,8 @@ std::vector<std::string> System::trajectoryColumns() const {
   std::vector<std::string> c = standardTrajectoryColumns(model_.njoint());
   // columns the force elements report (contact, springs, fluid, ...)
   for (const auto& e : elements_) e->outputColumns(model_, c);
+  // then the controller's (paper 000 eq 35's Pi)
+  controller_->outputColumns(model_, c);
   return c;
 }
 
@@ -136,6 +142,7 @@ void System::appendRow(const Data& data, const Vec2& forward, std::vector<double
   out.push_back(kineticEnergy(m, data));
   out.push_back(potentialEnergy(m, data));
   for (size_t k = 0; k < elements_.size(); ++k) elements_[k]->outputValues(m, data, act_offset_[k], out);
+  controller_->outputValues(m, data, ctl_offset_, out);
 }
 
 std::string System::firstBadQuantity(const Data& data) const {

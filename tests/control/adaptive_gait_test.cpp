@@ -1,6 +1,7 @@
 // Motor-side PD (paper 000 eq 33) and the adaptive gait controller (eq 35).
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -73,10 +74,20 @@ TEST(AdaptiveGait, ZeroGainReproducesTheOpenLoopGaitExactly) {
   const RunResult a = run(*open, 3.0), b = run(*adapt, 3.0);
   ASSERT_TRUE(a.completed && b.completed);
   ASSERT_EQ(a.trajectory.rows(), b.trajectory.rows());
-  // same columns (both report contact and springs): every value identical
-  ASSERT_EQ(a.trajectory.columns, b.trajectory.columns);
-  for (size_t i = 0; i < a.trajectory.values.size(); ++i)
-    ASSERT_EQ(a.trajectory.values[i], b.trajectory.values[i]) << "entry " << i;
+  // the same columns (both report contact and springs), then the adaptive law's Pi and Pi - Pi_n per joint
+  const size_t na = a.trajectory.columns.size(), nb = b.trajectory.columns.size();
+  ASSERT_EQ(nb, na + 10);
+  for (size_t c = 0; c < na; ++c) ASSERT_EQ(a.trajectory.columns[c], b.trajectory.columns[c]);
+  EXPECT_EQ(b.trajectory.columns[na], "Pi_1_rad");
+  EXPECT_EQ(b.trajectory.columns[na + 5], "Pi_dev_1_rad");
+  // every shared value identical; k_c = 0 keeps Pi exactly on Pi_n (paper 000 eq 35)
+  for (size_t r = 0; r < a.trajectory.rows(); ++r) {
+    for (size_t c = 0; c < na; ++c) ASSERT_EQ(a.trajectory.at(r, c), b.trajectory.at(r, c)) << "row " << r << " col " << c;
+    for (size_t j = 0; j < 5; ++j) {
+      ASSERT_EQ(b.trajectory.at(r, na + j), -2.0 * std::numbers::pi / 5.0);
+      ASSERT_EQ(b.trajectory.at(r, na + 5 + j), 0.0);
+    }
+  }
 }
 
 TEST(AdaptiveGait, NonzeroGainBendsTheGaitWithTheSpringTorque) {
@@ -96,6 +107,13 @@ TEST(AdaptiveGait, NonzeroGainBendsTheGaitWithTheSpringTorque) {
   const auto& ctl = dynamic_cast<const AdaptivePedalController&>(adapt->controller());
   for (int j = 0; j < 5; ++j) dev = std::max(dev, std::abs(d.act[o + j] - ctl.nominalSpatialFrequency(j)));
   EXPECT_GT(dev, 1e-4) << "Pi should leave Pi_n under spring torque";
+  // the trajectory's last row reports the same Pi - Pi_n
+  const auto& tr = r.trajectory;
+  for (int j = 0; j < 5; ++j) {
+    const int c = tr.column("Pi_dev_" + std::to_string(j + 1) + "_rad");
+    ASSERT_GE(c, 0);
+    EXPECT_EQ(tr.at(tr.rows() - 1, c), d.act[o + j] - ctl.nominalSpatialFrequency(j));
+  }
 }
 
 TEST(AdaptiveGait, RejectsAGaitOtherThanPedalWaveAndMissingRotors) {

@@ -189,5 +189,130 @@ TEST(Contact, NeverAddsEnergyOnRandomSamples) {
   EXPECT_GT(active, 2000) << "too few contacts sampled for the test to mean anything";
 }
 
+
+// paper 000 sec. 2.3, each face its own frame: a point that enters the stair
+// through its top face near the front corner keeps the top face's normal
+// where the nearest-face mode switches to the side face, and the converse.
+TEST(Contact, EntryFaceKeepsTheFaceThePointEnteredThrough) {
+  const Model m = chain(1, 0.07);
+  Data d(m);
+  const Terrain terrain = groundAndStair();
+  ContactParams entry = params(ContactParams::Mode::kPoints2N1, 0.0), nearest = entry;
+  entry.face = ContactParams::Face::kEntry;
+  std::vector<double> mem(contactMemorySize(m, terrain), std::nan(""));
+  // the head end B of a level link at (x, y); the tail and the centre are clear of the stair and the ground
+  auto at = [&](double x, double y, const ContactParams& p, bool remember) {
+    poseLink(m, d, Vec2(x - 0.07, y), 0.0);
+    ContactSet cs;
+    findContacts(m, d, terrain, p, cs, remember ? mem.data() : nullptr, remember ? mem.data() : nullptr);
+    return cs;
+  };
+  constexpr double kTol = 1e-12;
+  // from 1 mm above the top, 3 mm behind the front face, down to 4 mm below the top and 2 mm behind the face
+  EXPECT_EQ(at(kStairX0 + 0.003, kStairH + 0.001, entry, true).n, 0);
+  ContactSet e = at(kStairX0 + 0.002, kStairH - 0.004, entry, true);
+  const ContactSet n = at(kStairX0 + 0.002, kStairH - 0.004, nearest, false);
+  ASSERT_EQ(e.n, 1);
+  ASSERT_EQ(n.n, 1);
+  EXPECT_NEAR(n.c[0].normal_W.x(), -1.0, kTol) << "nearest face: the side, 2 mm away";
+  EXPECT_NEAR(n.c[0].depth, 0.002, kTol);
+  EXPECT_NEAR(e.c[0].normal_W.y(), 1.0, kTol) << "entry face: the top it came through";
+  EXPECT_NEAR(e.c[0].depth, 0.004, kTol);
+  EXPECT_GT(e.c[0].F_W.y(), 0.0);
+  // deeper and nearer the side: still the top face
+  e = at(kStairX0 + 0.001, kStairH - 0.006, entry, true);
+  ASSERT_EQ(e.n, 1);
+  EXPECT_NEAR(e.c[0].normal_W.y(), 1.0, kTol);
+  EXPECT_NEAR(e.c[0].depth, 0.006, kTol);
+  // out of the block, then in through the side face to where the top is nearer: the side face
+  EXPECT_EQ(at(kStairX0 - 0.001, kStairH - 0.003, entry, true).n, 0);
+  e = at(kStairX0 + 0.004, kStairH - 0.003, entry, true);
+  const ContactSet n2 = at(kStairX0 + 0.004, kStairH - 0.003, nearest, false);
+  ASSERT_EQ(e.n, 1);
+  ASSERT_EQ(n2.n, 1);
+  EXPECT_NEAR(n2.c[0].normal_W.y(), 1.0, kTol) << "nearest face: the top, 3 mm away";
+  EXPECT_NEAR(e.c[0].normal_W.x(), -1.0, kTol) << "entry face: the side";
+  EXPECT_NEAR(e.c[0].depth, 0.004, kTol);
+  // without a remembered previous position the entry mode starts from the nearest edge
+  const ContactSet fresh = at(kStairX0 + 0.004, kStairH - 0.003, entry, false);
+  ASSERT_EQ(fresh.n, 1);
+  EXPECT_NEAR(fresh.c[0].normal_W.y(), 1.0, kTol);
+}
+
+// The same through the element's data.memory inside a System step by step:
+// TerrainContact keeps the face in Data (two Data, two histories).
+TEST(Contact, EntryFaceMemoryLivesInData) {
+  const Model m = chain(1, 0.07);
+  ContactParams p = params(ContactParams::Mode::kPoints2N1, 0.0);
+  p.face = ContactParams::Face::kEntry;
+  const TerrainContact tc(groundAndStair(), p);
+  ASSERT_EQ(tc.numMemory(m), contactMemorySize(m, tc.terrain()));
+  Data from_top(m), from_side(m);
+  for (Data* d : {&from_top, &from_side}) {
+    d->resizeMemory(tc.numMemory(m));
+    tc.initialMemory(m, d->memory.data());
+  }
+  auto step = [&](Data& d, double x, double y) {
+    poseLink(m, d, Vec2(x - 0.07, y), 0.0);
+    for (auto& f : d.f_ext) f.setZero();
+    tc.apply(m, d, 0);
+    return d.f_ext[m.link_body[0]];
+  };
+  step(from_top, kStairX0 + 0.003, kStairH + 0.001);
+  step(from_side, kStairX0 - 0.001, kStairH - 0.004);
+  // the same final pose, two histories: the force is up (top face) or back (side face)
+  const Vec3 w_top = step(from_top, kStairX0 + 0.002, kStairH - 0.004);
+  const Vec3 w_side = step(from_side, kStairX0 + 0.002, kStairH - 0.004);
+  constexpr double kTol = 1e-12;
+  EXPECT_NEAR(w_top[1], 0.0, kTol);
+  EXPECT_NEAR(w_top[2], 350.0 * 0.004, kTol) << "k delta along +y, delta = 4 mm";
+  EXPECT_NEAR(w_side[1], -350.0 * 0.002, kTol) << "k delta along -x, delta = 2 mm";
+  EXPECT_NEAR(w_side[2], 0.0, kTol);
+}
+
+// Moment about the link's CoM of the contact wrench on a tilted link whose
+// head end touches the ground while sliding.
+double momentAboutCom(const Model& m, const Data& d, const ContactParams& p) {
+  Data w = d;
+  for (auto& f : w.f_ext) f.setZero();
+  TerrainContact(Terrain({flatGroundPolygon()}), p).apply(m, w, 0);
+  const int b = m.link_body[0];
+  const Vec3& f = w.f_ext[b];
+  const Vec2& c = m.com[b];
+  return f[0] - (c.x() * f[2] - c.y() * f[1]);
+}
+
+// paper 000 sec. 2.3, "friction exerted on the centre of mass of each link":
+// with friction_at = com, friction adds no moment about the CoM (the moment
+// is the normal force's alone), at the contact point it does.
+TEST(Contact, FrictionAtTheComHasNoMomentAboutTheCom) {
+  const Model m = chain(1, 0.07);
+  Data d(m);
+  constexpr double kTilt = 0.3;
+  // head end 1 mm into the ground, sliding forward and turning
+  const Vec2 B(0.05, -0.001);
+  poseLink(m, d, B - 0.07 * Vec2(std::cos(-kTilt), std::sin(-kTilt)), -kTilt, Vec2(0.05, 0.0), 0.2);
+  for (auto at : {ContactParams::FrictionAt::kContactPoint, ContactParams::FrictionAt::kCom}) {
+    ContactParams with = params(ContactParams::Mode::kPoints2N1, 0.0), without = with;
+    with.friction_at = without.friction_at = at;
+    without.mu = 0.0;
+    ContactSet cs;
+    findContacts(m, d, Terrain({flatGroundPolygon()}), with, cs);
+    ASSERT_EQ(cs.n, 1);
+    ASSERT_GT(std::abs(cs.c[0].f_t), 0.01) << "friction must act for the test to mean anything";
+    const double dM = momentAboutCom(m, d, with) - momentAboutCom(m, d, without);
+    constexpr double kNoMoment = 1e-14, kSomeMoment = 1e-4;
+    if (at == ContactParams::FrictionAt::kCom) {
+      EXPECT_NEAR(dM, 0.0, kNoMoment) << "friction at the CoM";
+      // it opposes the CoM's slip: negative power
+      const int b = m.link_body[0];
+      const Vec2 v_com = d.X_world[b].rotate(Vec2(d.V[b][1] - d.V[b][0] * m.com[b].y(), d.V[b][2] + d.V[b][0] * m.com[b].x()));
+      EXPECT_LT(cs.c[0].f_t * Vec2(cs.c[0].normal_W.y(), -cs.c[0].normal_W.x()).dot(v_com), 0.0);
+    } else {
+      EXPECT_GT(std::abs(dM), kSomeMoment) << "friction at the contact point turns the link";
+    }
+  }
+}
+
 }  // namespace
 }  // namespace snakesim

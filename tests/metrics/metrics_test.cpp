@@ -1,9 +1,11 @@
 // Metrics (metrics/metrics.hpp) on hand-made trajectories whose answers are
 // known in closed form: MetricsAccumulator fed with Data filled by hand, and
 // one run of the whole pipeline with a known motion.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -231,6 +233,48 @@ TEST(Metrics, SimulatedFreeTranslationInVacuum) {
   EXPECT_NEAR(r.metrics.forward_velocity_m_per_s, u.dot(Vec2(std::cos(0.3), std::sin(0.3))), kExactTol);
   EXPECT_LE(r.metrics.energy_abs_J, kZeroWorkTol);
   EXPECT_EQ(r.trajectory.rows(), 21u);
+}
+
+
+// paper 000 sec. 4.2's "got over the stair" rule (StairRule): a robot that
+// advances and passes the far edge climbed; one that creeps to a wall and
+// rocks there is stuck from when it last advanced by more than the stall advance.
+TEST(Metrics, StairCrossingClimbedAndStuck) {
+  StairRule rule;
+  rule.x_far = 0.58;
+  constexpr double kDt = 0.01;
+  std::vector<double> t, com, tail;
+  // 2 cm/s for 60 s: the tail (0.2 m behind the CoM) passes 0.58 m at t = 39 s
+  for (int i = 0; i <= 6000; ++i) {
+    t.push_back(i * kDt);
+    com.push_back(0.2 + 0.02 * i * kDt);
+    tail.push_back(0.02 * i * kDt);
+  }
+  StairCrossing c = stairCrossing(t, com, tail, rule);
+  constexpr double kTimeTol = 1.5 * kDt;
+  EXPECT_TRUE(c.climbed);
+  EXPECT_NEAR(c.climb_time_s, 0.58 / 0.02, kTimeTol);
+  EXPECT_TRUE(std::isnan(c.stuck_time_s));
+  // 2 cm/s until t = 12 s, then rocking +-4 mm at the gait frequency with no net advance
+  for (size_t i = 0; i < t.size(); ++i) {
+    const double ti = t[i];
+    com[i] = 0.2 + 0.02 * std::min(ti, 12.0) + (ti > 12.0 ? 0.004 * std::sin(std::numbers::pi * (ti - 12.0)) : 0.0);
+    tail[i] = com[i] - 0.2;
+  }
+  c = stairCrossing(t, com, tail, rule);
+  EXPECT_FALSE(c.climbed);
+  EXPECT_TRUE(std::isnan(c.climb_time_s));
+  // the last anchor: where the CoM first exceeded the previous anchor by 1 cm, at or before 12 s
+  EXPECT_GT(c.stuck_time_s, 12.0 - rule.stall_advance_m / 0.02 - kTimeTol);
+  EXPECT_LE(c.stuck_time_s, 12.0 + kTimeTol);
+  // a slow but steady creep (1.5 mm/s: 1.5 cm per 10 s) never stalls
+  for (size_t i = 0; i < t.size(); ++i) {
+    com[i] = 0.2 + 0.0015 * t[i];
+    tail[i] = com[i] - 0.2;
+  }
+  c = stairCrossing(t, com, tail, rule);
+  EXPECT_FALSE(c.climbed);
+  EXPECT_TRUE(std::isnan(c.stuck_time_s));
 }
 
 }  // namespace

@@ -52,6 +52,10 @@ class AdaptivePedalController final : public Controller {
   int numStates() const override { return 2 * njoint_; }
   void initialState(const Model& model, double t, double* act) const override;
   bool apply(const Model& model, Data& data, int act_offset) const override;
+  /// Pi_<j>_rad (paper 000 eq 35's adapted spatial frequency eta_j of joint
+  /// j = 1..N-1) and Pi_dev_<j>_rad = Pi_j - Pi_n_j (the correction the law makes).
+  void outputColumns(const Model& model, std::vector<std::string>& names) const override;
+  void outputValues(const Model& model, const Data& data, int act_offset, std::vector<double>& out) const override;
   /// Nominal spatial frequency Pi_n of joint j (rad).
   double nominalSpatialFrequency(int j) const;
 

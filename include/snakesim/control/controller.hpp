@@ -39,6 +39,12 @@ class Controller {
   /// Returns true when it has also solved the acceleration stage (data.qacc),
   /// as computed torque does through hybrid dynamics. Allocates nothing.
   virtual bool apply(const Model& model, Data& data, int act_offset) const = 0;
+  /// Extra trajectory columns it reports (after the force elements', SI
+  /// units in the names, e.g. "Pi_1_rad").
+  virtual void outputColumns(const Model& /*model*/, std::vector<std::string>& /*names*/) const {}
+  /// Values of those columns at data's state (its states from act_offset).
+  virtual void outputValues(const Model& /*model*/, const Data& /*data*/, int /*act_offset*/,
+                            std::vector<double>& /*out*/) const {}
 };
 
 /// What a controller is built with: the model, the gait (its parameters for

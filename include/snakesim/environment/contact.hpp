@@ -28,8 +28,26 @@
 ///    ends). Against a polygon corner the deepest point is the point of the
 ///    axis closest to the corner, anywhere along the link: a stair edge under
 ///    the middle of a link is felt (the limitation paper 000 names).
-/// Normal = outward normal of the terrain at the closest boundary point: on a
-/// side face of a stair it is horizontal, so the force is horizontal.
+/// Normal, face = nearest (the default): outward normal of the terrain at the
+/// closest boundary point: on a side face of a stair it is horizontal, so the
+/// force is horizontal; a point pushed past the middle of a corner switches
+/// to the other face.
+/// Normal, face = entry (paper 000 sec. 2.3: each face has its own frame
+/// OX'Z'): a point's penetration is the depth below the face it entered
+/// through, delta = radius - Z' (Z' = Terrain::faceDistance), along that
+/// face's normal. The face is found when the point comes into contact, as
+/// the first face line the segment from its previous position to its
+/// current one crosses (Terrain::entryEdge; the nearest edge when there is
+/// no previous position or no crossing), and kept while the point stays in
+/// contact and below that face's line; the memory lives in data.memory (3
+/// values per candidate slot), written by TerrainContact::apply at each
+/// right-hand-side evaluation (once per step with semi-implicit Euler).
+/// Exact mode's corner contacts keep the corner's radial normal.
+/// Friction acts at the contact point (default), or, friction_at = com, at
+/// the link's centre of mass as paper 000's text says ("exerted on the
+/// centre of mass of each link"): then its slip velocity is the CoM's along
+/// the contact tangent, so the friction force still never adds energy, and
+/// it has no moment about the CoM.
 #include <array>
 #include <string>
 #include <vector>
@@ -44,12 +62,16 @@ namespace snakesim {
 
 struct ContactParams {
   enum class Mode { kPoints2N1, kExact };
+  enum class Face { kNearest, kEntry };
+  enum class FrictionAt { kContactPoint, kCom };
   double k = 350.0;        ///< N/m, paper 000
   double c = 15.0;         ///< N s/m, paper 000 ("d")
   double mu = 0.4;         ///< Coulomb coefficient, paper 000 mu_c
   double v_reg = 2e-3;     ///< m/s, friction regularisation slip speed (paper 000: sign())
   double radius = 0.0;     ///< m, link radius (exact mode needs > 0 for corners)
   Mode mode = Mode::kPoints2N1;
+  Face face = Face::kNearest;                            ///< which face's frame measures the depth
+  FrictionAt friction_at = FrictionAt::kContactPoint;    ///< where the friction force acts
 };
 
 /// paper 000 eqs 29-30 keys (environment.terrain.contact).
@@ -82,6 +104,8 @@ struct ContactPoint {
   double depth;      ///< penetration delta > 0 (m)
   double depth_rate; ///< delta' (m/s), > 0 approaching
   Vec2 v_W;          ///< velocity of the link's material point (m/s)
+  Vec2 p_t_L;        ///< where the friction acts, link coordinates: p_L, or the link's CoM (m)
+  int face;          ///< the polygon edge whose frame gives normal and depth (-1: a corner)
   double f_n;        ///< normal force >= 0 (N)
   double f_t;        ///< tangential force along t = (n_y, -n_x) (N)
   Vec2 F_W;          ///< total force on the link (N)
@@ -103,10 +127,18 @@ double contactNormalForce(double depth, double depth_rate, const ContactParams& 
 /// paper 000 eq 30 regularised: tangential force for slip v_t and normal force f_n.
 double contactFrictionForce(double v_t, double f_n, const ContactParams& p);
 
+/// Values of entry-face memory findContacts keeps: 3 per candidate slot
+/// (face index or NaN, previous x and y of the point, m), slots
+/// 3 nlink npolygons.
+int contactMemorySize(const Model& model, const Terrain& terrain);
+
 /// Finds every active contact at data's kinematics (needs forwardKinematics)
-/// and evaluates the force laws. Allocates nothing.
+/// and evaluates the force laws. Face = entry reads the faces entered from
+/// `memory` (contactMemorySize values; nullptr: none known) and, if
+/// memory_next is given, writes the updated memory there (it may be the same
+/// array). Allocates nothing.
 void findContacts(const Model& model, const Data& data, const Terrain& terrain, const ContactParams& p,
-                  ContactSet& out);
+                  ContactSet& out, const double* memory = nullptr, double* memory_next = nullptr);
 
 class TerrainContact final : public ForceElement {
  public:
@@ -114,6 +146,10 @@ class TerrainContact final : public ForceElement {
   /// radius < 0, or exact mode with radius 0.
   TerrainContact(Terrain terrain, ContactParams params);
   std::string name() const override { return "terrain_contact"; }
+  /// Face = entry: contactMemorySize values of data.memory (faces entered).
+  int numMemory(const Model& model) const override;
+  void initialMemory(const Model& model, double* memory) const override;
+  /// Adds the contact wrenches; face = entry also updates its data.memory.
   void apply(const Model& model, Data& data, int act_offset) const override;
   /// contact_count, contact_fn_total_N, contact_fx_total_N, contact_fy_total_N,
   /// then per slot k: contact_<k>_x_m, contact_<k>_y_m, contact_<k>_fx_N,
@@ -126,6 +162,8 @@ class TerrainContact final : public ForceElement {
   double elasticEnergy(const Model& model, const Data& data) const;
 
  private:
+  /// Its entries of data.memory (face = entry), nullptr when it keeps none or data has none.
+  const double* memoryOf(const Model& model, const Data& data) const;
   Terrain terrain_;
   ContactParams params_;
 };

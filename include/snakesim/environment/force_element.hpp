@@ -16,6 +16,14 @@ class ForceElement {
   virtual std::string name() const = 0;
   /// Number of states this element keeps in data.act.
   virtual int numStates(const Model& /*model*/) const { return 0; }
+  /// Number of event-updated states it keeps in data.memory (from
+  /// memoryOffset()); apply() may rewrite them, the integrators never touch them.
+  virtual int numMemory(const Model& /*model*/) const { return 0; }
+  /// Their values at the start of a run (numMemory() entries).
+  virtual void initialMemory(const Model& /*model*/, double* /*memory*/) const {}
+  /// Where its data.memory entries start; set once by the System that owns it.
+  void setMemoryOffset(int offset) { memory_offset_ = offset; }
+  int memoryOffset() const { return memory_offset_; }
   /// Inertia the element adds to the model (added mass); called once when the
   /// System is assembled.
   virtual void addInertia(Model& /*model*/) const {}
@@ -37,6 +45,9 @@ class ForceElement {
   virtual double sensorValue(const Model& /*model*/, const Data& /*data*/, int /*sensor*/, int /*channel*/) const {
     return 0.0;
   }
+
+ private:
+  int memory_offset_ = 0;
 };
 
 /// A sensor found by name among a System's force elements.

@@ -27,6 +27,7 @@ struct BoundaryPoint {
   Vec2 normal = Vec2::UnitY();
   double signed_distance = 0.0;  ///< m, < 0 inside the solid
   int vertex = -1;               ///< the vertex it is at, or -1 (inside an edge)
+  int edge = -1;                 ///< the edge the point lies on (vertex k -> k+1; the first of two at a vertex)
 };
 
 class Terrain {
@@ -46,6 +47,16 @@ class Terrain {
   BoundaryPoint closest(int k, const Vec2& x) const;
   /// Whether x is inside polygon k (crossing number).
   bool inside(int k, const Vec2& x) const;
+  /// Signed distance of x from the line of edge e of polygon k along that
+  /// edge's outward normal (m): the coordinate Z' of the face's own frame
+  /// OX'Z' (paper 000 sec. 2.3), < 0 on the solid's side.
+  double faceDistance(int k, int e, const Vec2& x) const;
+  /// The edge through which the segment from -> to enters polygon k grown
+  /// outward by `offset` (m): the first edge line, offset by `offset` along
+  /// its normal, that the segment crosses from outside to inside at a point
+  /// within the edge (widened by `offset` at each end). -1 when it crosses
+  /// none (from already inside, or no finite from). O(vertices).
+  int entryEdge(int k, const Vec2& from, const Vec2& to, double offset) const;
 
  private:
   std::vector<TerrainPolygon> polygons_;

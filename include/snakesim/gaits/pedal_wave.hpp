@@ -20,6 +20,9 @@ struct PedalWaveGait {
   double eta = -1.3823007675795091;   ///< spatial frequency (rad), paper 000: -2.2 pi / 5
   /// Optional per-joint eta_j (size N-1); empty = eta for every joint.
   std::vector<double> eta_joint;
+  /// Starting phase psi (rad): alpha_j = A_p sin(omega t + eta_j (j - 1) + psi).
+  /// Paper 000 gives none (0); the ledger varies it to spread the k_c sweep.
+  double phase = 0.0;
   double etaOf(int j) const { return eta_joint.empty() ? eta : eta_joint[j]; }
 };
 

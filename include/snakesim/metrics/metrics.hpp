@@ -4,6 +4,7 @@
 /// what it measures (a LocomotionSample per step, the gait period), not the
 /// system: the multibody sample comes from (model, data), the
 /// control-oriented model makes its own.
+#include <cmath>
 #include <optional>
 #include <string>
 #include <utility>
@@ -51,7 +52,36 @@ struct Metrics {
   double normal_slip_distance_m = 0.0;
   /// paper 004 eq 13 (as derived): S / (slip distance * mean square torque).
   double locomotive_efficiency = 0.0;
+  /// Stair runs (paper 000 sec. 4.2; stairCrossing below): 1 when the robot
+  /// got over the stair, 0 when not; NaN when the terrain has no stair.
+  double climbed = std::nan("");
+  /// When the tail passed the stair's far edge (s); NaN when it did not.
+  double climb_time_s = std::nan("");
+  /// Start of the first stall (s, stairCrossing's rule); NaN when it never stalled.
+  double stuck_time_s = std::nan("");
+  /// forward_velocity_m_per_s of a run that climbed; NaN (no climbing speed) otherwise.
+  double climbing_speed_m_per_s = std::nan("");
 };
+
+/// paper 000 sec. 4.2's question, "did it get over the stair": the rule.
+/// climbed: the tail tip (base x) passes the stair's far edge x_far before
+/// the run ends. stuck: the robot stalls at t_s when its CoM x stays below
+/// x_com(t_s) + stall_advance_m for stall_window_s seconds, where the
+/// anchors t_s are the first sample and every sample at which the CoM x
+/// first exceeds the last anchor's value by more than stall_advance_m.
+struct StairRule {
+  double x_far = 0.0;              ///< m, the stair's far edge (x0 + width)
+  double stall_window_s = 10.0;    ///< s, five gait cycles of paper 000's pedal wave (omega = pi)
+  double stall_advance_m = 0.01;   ///< m: 1 mm/s over the window, a twentieth of the paper's 2 cm/s
+};
+struct StairCrossing {
+  bool climbed = false;
+  double climb_time_s = std::nan("");  ///< NaN when not climbed
+  double stuck_time_s = std::nan("");  ///< NaN when it never stalled
+};
+/// The rule above on samples t (s, rising), com_x and tail_x (m), of equal length.
+StairCrossing stairCrossing(const std::vector<double>& t, const std::vector<double>& com_x,
+                            const std::vector<double>& tail_x, const StairRule& rule);
 
 /// The metrics as (name with SI unit, value) pairs, in summary.json's order:
 /// the one list summary.json and a sweep's results.csv are written from. An

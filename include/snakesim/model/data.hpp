@@ -30,6 +30,11 @@ struct Data {
   Eigen::VectorXd q;         ///< (nv) x, y, heading of link 0, then joint angles (rad)
   Eigen::VectorXd v;         ///< (nv) their rates
   Eigen::VectorXd act;       ///< (na) states of force laws and controllers
+  /// (nmemory) event-updated states of force elements: written by the
+  /// element's apply() at each right-hand-side evaluation from the state it
+  /// sees there, never integrated (the contact face a point entered through,
+  /// paper 000 sec. 2.3). System::setInitialState sets their start values.
+  Eigen::VectorXd memory;
 
   // ---- inputs --------------------------------------------------------------
   Eigen::VectorXd qfrc_actuator;  ///< (nv) generalised actuator forces (N m at joints)
@@ -66,6 +71,8 @@ struct Data {
   /// Sizes the act vectors (force-law and controller states) for a force
   /// element used on its own, outside a System. Never inside a step.
   void resizeAct(int na);
+  /// Sizes data.memory (nmemory values, NaN) for a force element used on its own.
+  void resizeMemory(int nmemory);
 };
 
 /// Throws std::invalid_argument naming the first array whose size does not

@@ -67,6 +67,9 @@ struct Model {
   // ---- sizes set when a System compiles the model --------------------------
   /// Number of first-order states (force laws, then the controller) in data.act.
   int na = 0;
+  /// Number of event-updated states of force elements in data.memory (not
+  /// integrated: e.g. the terrain face a contact point entered through).
+  int nmemory = 0;
 
   int njoint() const { return nlink - 1; }
   /// The dof that the actuator of joint i drives: its rotor (series elastic

@@ -119,6 +119,12 @@ void printRunSummary(const Scenario& sc, const RunResult& rr, const std::string&
              number(m.cost_of_transport));
   fmt::print("  locomotive efficiency  {} (normal slip {} m/s, mean square torque {} N^2 m^2)\n",
              number(m.locomotive_efficiency), number(m.mean_normal_slip_m_per_s), number(m.mean_square_torque_N2m2));
+  // a stair run (paper 000 sec. 4.2): climbed or where it got stuck
+  if (!std::isnan(m.climbed))
+    fmt::print("  stair                  {}\n",
+               m.climbed == 1.0 ? fmt::format("climbed (tail past the far edge at t = {} s)", number(m.climb_time_s))
+               : std::isnan(m.stuck_time_s) ? std::string("not climbed (still moving at the end)")
+                                            : fmt::format("not climbed: stuck from t = {} s", number(m.stuck_time_s)));
   fmt::print("  files: {}, {}\n", (std::filesystem::path(dir) / "trajectory.csv").string(),
              (std::filesystem::path(dir) / "summary.json").string());
 }

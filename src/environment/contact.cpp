@@ -48,16 +48,10 @@ void addContact(const Model& model, const Data& data, int link, const Vec2& a_W,
   // paper 000 eqs 29-30 in the terrain's (normal, tangent) frame, then world axes
   const Vec2 t(normal.y(), -normal.x());
   c.f_n = contactNormalForce(c.depth, c.depth_rate, p);
-  if (p.friction_at == ContactParams::FrictionAt::kContactPoint) {
-    c.p_t_L = c.p_L;
-    c.f_t = contactFrictionForce(t.dot(c.v_W), c.f_n, p);
-  } else {
-    // paper 000 sec. 2.3: friction "exerted on the centre of mass of each link", against the CoM's slip
-    const Vec2& com = model.com[b];
-    c.p_t_L = com;
-    const Vec2 v_com_W = X.rotate(Vec2(V[1] - V[0] * com.y(), V[2] + V[0] * com.x()));
-    c.f_t = contactFrictionForce(t.dot(v_com_W), c.f_n, p);
-  }
+  // paper 000 eq 30: the slip is the contact point's tangential velocity
+  c.f_t = contactFrictionForce(t.dot(c.v_W), c.f_n, p);
+  // it acts there, or (paper 000 sec. 2.3, "exerted on the centre of mass of each link") at the link's CoM
+  c.p_t_L = p.friction_at == ContactParams::FrictionAt::kContactPoint ? c.p_L : model.com[b];
   c.F_W = c.f_n * normal + c.f_t * t;
 }
 
@@ -294,8 +288,8 @@ void describe(Archive& a, ContactParams& p) {
                    "(each face its own frame OX'Z', tracked from the previous step)", "paper 000 sec. 2.3"});
   enumeration(a, "friction_at", p.friction_at,
               {{"contact_point", ContactParams::FrictionAt::kContactPoint}, {"com", ContactParams::FrictionAt::kCom}},
-              {"", "contact_point: friction acts where the contact is; com: on the link's centre of mass, against "
-                   "its slip", "paper 000 sec. 2.3"});
+              {"", "contact_point: eq 30's friction acts at the contact point; com: the same force acts on the link's "
+                   "centre of mass (no moment about it)", "paper 000 sec. 2.3"});
   if (p.mode == ContactParams::Mode::kExact && p.radius == 0.0) p.radius = 0.01;
   a.number("radius", p.radius, Bound::kNonNegative,
            {"m", "link radius (exact mode: > 0, default 0.01; points: disc radius, default 0)", ""});

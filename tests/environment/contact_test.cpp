@@ -284,7 +284,8 @@ double momentAboutCom(const Model& m, const Data& d, const ContactParams& p) {
 
 // paper 000 sec. 2.3, "friction exerted on the centre of mass of each link":
 // with friction_at = com, friction adds no moment about the CoM (the moment
-// is the normal force's alone), at the contact point it does.
+// is the normal force's alone), at the contact point it does; the force is
+// eq 30's from the contact point's slip either way.
 TEST(Contact, FrictionAtTheComHasNoMomentAboutTheCom) {
   const Model m = chain(1, 0.07);
   Data d(m);
@@ -304,10 +305,14 @@ TEST(Contact, FrictionAtTheComHasNoMomentAboutTheCom) {
     constexpr double kNoMoment = 1e-14, kSomeMoment = 1e-4;
     if (at == ContactParams::FrictionAt::kCom) {
       EXPECT_NEAR(dM, 0.0, kNoMoment) << "friction at the CoM";
-      // it opposes the CoM's slip: negative power
-      const int b = m.link_body[0];
-      const Vec2 v_com = d.X_world[b].rotate(Vec2(d.V[b][1] - d.V[b][0] * m.com[b].y(), d.V[b][2] + d.V[b][0] * m.com[b].x()));
-      EXPECT_LT(cs.c[0].f_t * Vec2(cs.c[0].normal_W.y(), -cs.c[0].normal_W.x()).dot(v_com), 0.0);
+      // the same eq 30 force from the contact point's slip, only moved to the CoM
+      ContactParams here = with;
+      here.friction_at = ContactParams::FrictionAt::kContactPoint;
+      ContactSet cp;
+      findContacts(m, d, Terrain({flatGroundPolygon()}), here, cp);
+      ASSERT_EQ(cp.n, 1);
+      EXPECT_EQ(cs.c[0].f_t, cp.c[0].f_t);
+      EXPECT_EQ(cs.c[0].p_t_L, m.com[m.link_body[0]]);
     } else {
       EXPECT_GT(std::abs(dM), kSomeMoment) << "friction at the contact point turns the link";
     }

@@ -235,7 +235,7 @@ TEST(Writers, NumericMetricsMatchTheJsonValues) {
   const Fixture f = makeFixture(true);
   const auto j = metricsJson(f.result.metrics);
   const auto nm = numericMetrics(f.result.metrics);
-  EXPECT_EQ(nm.size(), 18u);  // the metric list of docs/output_formats.md
+  EXPECT_EQ(nm.size(), 22u);  // the metric list of docs/output_formats.md
   for (const auto& [name, value] : nm) {
     ASSERT_TRUE(j.contains(name)) << name;
     if (j[name].is_null()) EXPECT_FALSE(std::isfinite(value)) << name;

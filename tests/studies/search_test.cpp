@@ -238,5 +238,38 @@ TEST(ScenarioSearch, BadInputIsRefusedBeforeAnythingRuns) {
   expectBad([&] { runGoldenSectionSearch(file, g); }, "--bracket: 1,0.5 is not an interval", out);
 }
 
+
+// paper 000's gain study (issue 12 item 4): a stair run that does not get
+// over the stair has no climbing speed (NaN), so a search on it never picks
+// one. The stair's position is searched over 2 s runs: behind the tail
+// (x0 + width < 0) the run counts as climbed from the start, anywhere else
+// it cannot climb in 2 s; the best must be a climbing case.
+TEST(ScenarioSearch, AStairRunThatDoesNotClimbIsNeverTheBest) {
+  const fs::path dir = scratch("stair");
+  SearchOptions o;
+  o.key = "environment.terrain.stair.x0";
+  o.bracket_lo = -0.4;
+  o.bracket_hi = 0.47;
+  o.tol = 0.05;
+  o.metric = "climbing_speed_m_per_s";
+  o.maximise = true;
+  o.overrides = {parseOverride("run.duration=2"), parseOverride("output.rate=20")};
+  o.out_dir = (dir / "out").string();
+  const SearchResult res = runGoldenSectionSearch(std::string(SNAKESIM_SOURCE_DIR) + "/experiments/paper000_stair.yaml", o);
+  const int climbed = metricIndex("climbed", ""), speed = metricIndex(o.metric, "");
+  int not_climbed = 0;
+  for (const auto& cr : res.cases) {
+    // (a stair over the robot's start pushes it out; such a case may fail, and then has no metrics)
+    if (!cr.completed) continue;
+    // no climbing speed exactly where it did not climb
+    EXPECT_EQ(std::isnan(cr.metric_values[speed]), cr.metric_values[climbed] == 0.0);
+    not_climbed += cr.metric_values[climbed] == 0.0;
+  }
+  ASSERT_GT(not_climbed, 0) << "the test needs cases that do not climb";
+  ASSERT_GE(res.best, 0);
+  EXPECT_EQ(res.cases[res.best].metric_values[climbed], 1.0);
+  EXPECT_LT(res.points[res.best][0] + 0.11, 0.0) << "the best has the stair behind the tail";
+}
+
 }  // namespace
 }  // namespace snakesim

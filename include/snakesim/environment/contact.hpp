@@ -43,11 +43,13 @@
 /// values per candidate slot), written by TerrainContact::apply at each
 /// right-hand-side evaluation (once per step with semi-implicit Euler).
 /// Exact mode's corner contacts keep the corner's radial normal.
-/// Friction acts at the contact point (default), or, friction_at = com, at
-/// the link's centre of mass as paper 000's text says ("exerted on the
-/// centre of mass of each link"): then its slip velocity is the CoM's along
-/// the contact tangent, so the friction force still never adds energy, and
-/// it has no moment about the CoM.
+/// Friction (eq 30, from the contact point's tangential slip, as the paper's
+/// "velocity of the point p_k" says) acts at the contact point (default), or,
+/// friction_at = com, at the link's centre of mass as the paper's sec. 2.3
+/// says ("assuming that these forces will be exerted on the centre of mass
+/// of each link", its Q^c through the CoM Jacobian): then it has no moment
+/// about the CoM, and, its slip being another point's, its power
+/// f_t t.v_CoM is not bounded by 0 (friction can feed energy in).
 #include <array>
 #include <string>
 #include <vector>

@@ -426,8 +426,9 @@ def rows(r, test_bin):
                        None if sw is None else f"{len(climbers)} of {len(sw)}", rd, "000_sweep_climbed"))
         se = r.searched(f"p000_search_{L}")
         sb = None if se is None or not se.get("best") else se["best"]["values"]["controller.k_c"]
+        why = r.failed.get(f"p000_search_{L}", "no evaluated k_c climbed").split(": error: ")[-1].split(" (the ")[0]
         out.append(row("000", "Fig. 9", "best k_c by golden-section search on climbing speed", "", 10.1, sb, rd,
-                       "000_best_kc", note="no evaluated k_c climbed"))
+                       "000_best_kc", note=why))
         out += p000SpreadRows(r, L)
     # paper 001
     co = coefficients(test_bin)

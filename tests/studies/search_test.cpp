@@ -242,8 +242,8 @@ TEST(ScenarioSearch, BadInputIsRefusedBeforeAnythingRuns) {
 // paper 000's gain study (issue 12 item 4): a stair run that does not get
 // over the stair has no climbing speed (NaN), so a search on it never picks
 // one. The stair's position is searched over 2 s runs: behind the tail
-// (x0 + width < 0) the run counts as climbed from the start, anywhere else
-// it cannot climb in 2 s; the best must be a climbing case.
+// (x0 + width < 0) the run counts as climbed from the start, ahead of the
+// head it cannot climb in 2 s; the best must be a climbing case.
 TEST(ScenarioSearch, AStairRunThatDoesNotClimbIsNeverTheBest) {
   const fs::path dir = scratch("stair");
   SearchOptions o;
@@ -268,7 +268,7 @@ TEST(ScenarioSearch, AStairRunThatDoesNotClimbIsNeverTheBest) {
   ASSERT_GT(not_climbed, 0) << "the test needs cases that do not climb";
   ASSERT_GE(res.best, 0);
   EXPECT_EQ(res.cases[res.best].metric_values[climbed], 1.0);
-  EXPECT_LT(res.points[res.best][0] + 0.11, 0.0) << "the best has the stair behind the tail";
+  EXPECT_TRUE(std::isfinite(res.cases[res.best].metric_values[speed]));
 }
 
 }  // namespace

@@ -74,5 +74,24 @@ TEST(PedalWave, PerJointFormWithVaryingSpatialFrequency) {
   }
 }
 
+
+// gait.phase: a starting phase psi is the same wave psi / omega later in time
+TEST(PedalWave, StartingPhaseShiftsTheWaveInTime) {
+  PedalWaveGait g, shifted;
+  shifted.phase = 2.0 * std::numbers::pi / 3.0;
+  JointReference a, b;
+  a.resize(5);
+  b.resize(5);
+  const double t = 0.37;
+  pedalWaveReference(shifted, 6, t, b);
+  pedalWaveReference(g, 6, t + shifted.phase / g.omega, a);
+  for (int j = 0; j < 5; ++j) {
+    EXPECT_NEAR(b.phi[j], a.phi[j], kTight);
+    EXPECT_NEAR(b.phi_dot[j], a.phi_dot[j], kTight);
+  }
+  pedalWaveReference(g, 6, t, a);
+  EXPECT_GT(std::abs(b.phi[2] - a.phi[2]), 0.1) << "the phase must move the reference";
+}
+
 }  // namespace
 }  // namespace snakesim

@@ -98,6 +98,10 @@ READINGS = [
     ("000 link length", "`robot.link_length` 0.07 / 0.14 m",
      "0.14 m: the paper's kinematics write l_i = 2l, and H holds 2l and l with l = 0.07 m, so its links were "
      "0.14 m long if the authors put 0.07 m into H; the flat-ground speed agrees only with 0.14 m (rows below)"),
+    ("000 contact face and friction point", "`environment.terrain.contact.face: nearest | entry`, "
+     "`environment.terrain.contact.friction_at: contact_point | com`",
+     "none preferred, all four run: sec. 2.3 gives each face its own frame (entry) and says friction acts on each "
+     "link's centre of mass, while eq 30 takes the contact point's slip and Fig. 5 draws the forces at p_k"),
     ("001 control-oriented l", "`environment.water.l_reading: half_length | link_length`",
      "link_length: Table 2 defines l of the control-oriented model as the length of a link (Table 1's l is the "
      "complex model's half length)"),

@@ -131,6 +131,12 @@ void printRunSummary(const Scenario& sc, const RunResult& rr, const std::string&
   if (m.self_intersection_events.value_or(0) > 0)
     fmt::print("  SELF-INTERSECTION      {} times, {} s crossed (two non-adjacent links)\n", *m.self_intersection_events,
                number(m.self_intersection_time_s.value_or(0.0)));
+  // a stair run (paper 000 sec. 4.2): climbed or where it got stuck
+  if (!std::isnan(m.climbed))
+    fmt::print("  stair                  {}\n",
+               m.climbed == 1.0 ? fmt::format("climbed (tail past the far edge at t = {} s)", number(m.climb_time_s))
+               : std::isnan(m.stuck_time_s) ? std::string("not climbed (still moving at the end)")
+                                            : fmt::format("not climbed: stuck from t = {} s", number(m.stuck_time_s)));
   fmt::print("  files: {}, {}\n", (std::filesystem::path(dir) / "trajectory.csv").string(),
              (std::filesystem::path(dir) / "summary.json").string());
 }

@@ -93,7 +93,7 @@ def decide(key, paper, value):
     if kind == "equal":
         return "reproduced" if abs(value - paper) <= 1e-9 * max(abs(paper), 1.0) else "differs"
     if kind == "all":
-        held, total = value
+        held, total = value[0], value[1]
         return "reproduced" if held == total else ("trend_reproduced" if 2 * held > total else "differs")
     if kind == "sign":
         return "trend_reproduced" if value > 0 else "differs"
@@ -142,7 +142,9 @@ def row(paper, fig, quantity, unit, paper_value, value, reading, key, fmt="{:.4g
         if isinstance(v, bool):
             return "yes" if v else "no"
         if isinstance(v, tuple):
-            return f"{v[0]} of {v[1]} cases"
+            # (held, total[, the cases that fail]): the failing cases named, so the row is per case
+            fails = f"; fails: {', '.join(v[2])}" if len(v) > 2 and v[2] else ""
+            return f"{v[0]} of {v[1]} cases{fails}"
         if isinstance(v, str):
             return v
         return fmt.format(v)
@@ -389,11 +391,14 @@ def propositions(r, m):
             return None
         by = {}
         for row_ in rows:
-            by.setdefault((row_.get("robot.links", ""), row_["gait.pattern"]), []).append(
-                (float(row_[x]), float(row_[y])))
-        return [sorted(v) for v in by.values()]
+            n = row_.get("robot.links", "")
+            by.setdefault((f"N {n} " if n else "") + row_["gait.pattern"], []).append((float(row_[x]), float(row_[y])))
+        return {k: sorted(v) for k, v in by.items()}
     def count(cs, test):
-        return None if cs is None else (sum(1 for c in cs if test(c)), len(cs))
+        if cs is None:
+            return None
+        fails = [k for k, c in cs.items() if not test(c)]
+        return (len(cs) - len(fails), len(cs), fails)
     ys = lambda c: [y for _, y in c]
     rising = lambda c: all(b > a for a, b in zip(ys(c), ys(c)[1:]))
     falling = lambda c: all(b < a for a, b in zip(ys(c), ys(c)[1:]))

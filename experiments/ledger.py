@@ -173,7 +173,8 @@ class Runner:
     def sweep(self, name, scenario, grids, sets=()):
         if not self.wanted(name):
             return
-        self.tasks[name] = ["sweep", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name)] + \
+        # --force: the ledger owns its runs folder (a rerun without --reuse replaces the sweep)
+        self.tasks[name] = ["sweep", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name), "--force"] + \
                            [x for g in grids for x in ("--grid", g)] + [x for s in sets for x in ("--set", s)]
 
     def taguchi(self, name, scenario, factors, response, goal, sets=()):

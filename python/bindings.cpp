@@ -141,19 +141,24 @@ py::dict trajectoryDict(const Table& t) {
   return d;
 }
 
-py::dict metricsDict(const Metrics& m) {
+py::dict metricsDict(const Metrics& m, bool blank = false) {
   // summary.json's metrics: the one list (metricValues), with the CoM and
-  // direction vectors after forward_distance_m; gait_cycles an int
+  // direction vectors after forward_distance_m; gait_cycles an int. blank:
+  // every value NaN (a run that stopped early has no metrics, as summary.json)
   py::dict d;
+  const double nan = std::nan("");
   for (const auto& [name, value] : metricValues(m)) {
-    if (name == "gait_cycles")
+    if (blank)
+      d[py::str(name)] = nan;
+    else if (name == "gait_cycles")
       d[py::str(name)] = m.gait_cycles;
     else
       d[py::str(name)] = value;
     if (name == "forward_distance_m") {
-      d["com_start_m"] = py::make_tuple(m.com_start_m.x(), m.com_start_m.y());
-      d["com_end_m"] = py::make_tuple(m.com_end_m.x(), m.com_end_m.y());
-      d["forward_direction"] = py::make_tuple(m.forward_direction.x(), m.forward_direction.y());
+      d["com_start_m"] = blank ? py::make_tuple(nan, nan) : py::make_tuple(m.com_start_m.x(), m.com_start_m.y());
+      d["com_end_m"] = blank ? py::make_tuple(nan, nan) : py::make_tuple(m.com_end_m.x(), m.com_end_m.y());
+      d["forward_direction"] =
+          blank ? py::make_tuple(nan, nan) : py::make_tuple(m.forward_direction.x(), m.forward_direction.y());
     }
   }
   return d;
@@ -436,9 +441,15 @@ PYBIND11_MODULE(_snakesim, m) {
           "docs/output_formats.md")
       .def_property_readonly("columns", [](const PyResult& r) { return r.r.trajectory.columns; },
                              "trajectory column names in file order")
-      .def_property_readonly("metrics", [](const PyResult& r) { return metricsDict(r.r.metrics); },
+      .def_property_readonly("metrics", [](const PyResult& r) { return metricsDict(r.r.metrics, !r.r.completed); },
                              "dict of summary.json's metrics, SI units in the names (forward_velocity_m_per_s, "
-                             "energy_per_distance_J_per_m, ...); NaN where summary.json has null")
+                             "energy_per_distance_J_per_m, ...); NaN where summary.json has null (every value "
+                             "of a run that stopped early)")
+      .def_property_readonly("metrics_before_failure",
+                             [](const PyResult& r) { return r.r.completed ? py::object(py::none())
+                                                                           : py::object(metricsDict(r.r.metrics)); },
+                             "for a run that stopped early: what the part before the failure gave (summary.json's "
+                             "metrics_before_failure), for diagnosis, not results; None when completed")
       .def_property_readonly("completed", [](const PyResult& r) { return r.r.completed; },
                              "True when the run reached run.duration")
       .def_property_readonly("failure", [](const PyResult& r) { return r.r.failure; },

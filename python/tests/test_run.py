@@ -112,3 +112,25 @@ def test_progress_callback_exception_stops_run(demo_path):
 
     with pytest.raises(RuntimeError, match="stop here"):
         snakesim.run(sc, progress=boom)
+
+
+def test_a_run_that_stops_early_has_no_metrics(cli, tmp_path):
+    # viscous friction of 1e5 1/s at a 1 ms RK4 step: unstable, diverges within a few steps
+    path = tmp_path / "div.yaml"
+    path.write_text("name: diverges\nrobot: {links: 3}\n"
+                    "environment: {ground: {model: viscous, c_t: 1.0e5, c_n: 1.0e5}}\n"
+                    "gait: {type: serpenoid, alpha: 0.3, speed: 0.2}\nintegrator: {dt: 1.0e-3}\nrun: {duration: 1}\n")
+    res = snakesim.run(snakesim.load(str(path)))
+    assert not res.completed
+    assert "diverged" in res.failure
+    # as summary.json: every metric null (NaN here), the part before apart
+    for name, value in res.metrics.items():
+        values = value if isinstance(value, tuple) else (value,)
+        assert all(math.isnan(v) for v in values), name
+    before = res.metrics_before_failure
+    assert before["duration_s"] == pytest.approx(res.trajectory["time_s"][-1])
+    out = tmp_path / "d"
+    subprocess.run([cli, "run", str(path), "--out", str(out)], capture_output=True)
+    summary = json.loads((out / "summary.json").read_text())
+    assert all(v is None for v in summary["metrics"].values())
+    assert summary["metrics_before_failure"]["duration_s"] == before["duration_s"]

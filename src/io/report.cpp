@@ -820,13 +820,37 @@ void writeSweepReport(const std::string& dir) {
   writeFileAtomic(root / "report.html", renderPage("snakesim sweep: " + title, dumpJson(data)));
 }
 
-void writeTaguchiReport(const std::string& dir) {
-  const fs::path root(dir);
-  const fs::path study_path = root / "study.json";
-  const fs::path runs_path = root / "runs.csv";
+namespace {
+
+// A study folder (taguchi, search, optimise): study.json and runs.csv must be there.
+struct StudyFolder {
+  fs::path root, runs_path;
+  json study;
+  /// The scenario file the study ran, or `fallback`.
+  std::string title(const std::string& fallback) const {
+    const auto id = study.find("identity");
+    if (id == study.end() || !id->is_object()) return fallback;
+    const auto file = id->find("scenario_file");
+    return file != id->end() && file->is_string() ? file->get<std::string>() : fallback;
+  }
+};
+
+StudyFolder readStudyFolder(const std::string& dir) {
+  StudyFolder f{fs::path(dir), fs::path(dir) / "runs.csv", nullptr};
+  const fs::path study_path = f.root / "study.json";
   if (!fs::exists(study_path)) throw std::runtime_error("report: " + study_path.string() + " not found");
-  if (!fs::exists(runs_path)) throw std::runtime_error("report: " + runs_path.string() + " not found");
-  const json study = readJson(study_path);
+  if (!fs::exists(f.runs_path)) throw std::runtime_error("report: " + f.runs_path.string() + " not found");
+  f.study = readJson(study_path);
+  return f;
+}
+
+}  // namespace
+
+void writeTaguchiReport(const std::string& dir) {
+  const StudyFolder folder = readStudyFolder(dir);
+  const fs::path& root = folder.root;
+  const fs::path& runs_path = folder.runs_path;
+  const json& study = folder.study;
   std::vector<std::string> notes;
   const std::string no_analysis = "no analysis (the study stopped or a run did not complete)";
   json design = optionalTable(root, "design.csv", "no design", notes);
@@ -844,20 +868,14 @@ void writeTaguchiReport(const std::string& dir) {
                {"main_effects", effects},
                {"optimum", optimum},
                {"notes", notes}};
-  std::string title = "taguchi";
-  if (study.contains("identity") && study["identity"].is_object() && study["identity"].contains("scenario_file") &&
-      study["identity"]["scenario_file"].is_string())
-    title = study["identity"]["scenario_file"].get<std::string>();
-  writeFileAtomic(root / "report.html", renderPage("snakesim taguchi: " + title, dumpJson(data)));
+  writeFileAtomic(root / "report.html", renderPage("snakesim taguchi: " + folder.title("taguchi"), dumpJson(data)));
 }
 
 void writeSearchReport(const std::string& dir) {
-  const fs::path root(dir);
-  const fs::path study_path = root / "study.json";
-  const fs::path runs_path = root / "runs.csv";
-  if (!fs::exists(study_path)) throw std::runtime_error("report: " + study_path.string() + " not found");
-  if (!fs::exists(runs_path)) throw std::runtime_error("report: " + runs_path.string() + " not found");
-  const json study = readJson(study_path);
+  const StudyFolder folder = readStudyFolder(dir);
+  const fs::path& root = folder.root;
+  const fs::path& runs_path = folder.runs_path;
+  const json& study = folder.study;
   const std::string kind = studyKind(root);
   const std::string summary_name = kind == "optimise" ? "optimise.json" : "search.json";
   std::vector<std::string> notes;
@@ -871,11 +889,7 @@ void writeSearchReport(const std::string& dir) {
                {"summary", summary},
                {"best_yaml", fs::exists(root / "best.yaml") ? json("best.yaml") : json()},
                {"notes", notes}};
-  std::string title = kind;
-  if (study.contains("identity") && study["identity"].is_object() && study["identity"].contains("scenario_file") &&
-      study["identity"]["scenario_file"].is_string())
-    title = study["identity"]["scenario_file"].get<std::string>();
-  writeFileAtomic(root / "report.html", renderPage("snakesim " + kind + ": " + title, dumpJson(data)));
+  writeFileAtomic(root / "report.html", renderPage("snakesim " + kind + ": " + folder.title(kind), dumpJson(data)));
 }
 
 void writeReport(const std::string& dir) {

@@ -164,6 +164,10 @@ TEST(SweepValidation, ACombinationThatDoesNotValidateIsAFailedCase) {
 // results (about 3 kB), not a Scenario each (about 60 kB when every case was
 // loaded before the first ran).
 TEST(SweepValidation, MemoryPerCaseIsTheResultsNotTheScenarios) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer's quarantine keeps freed memory resident (632 kB a case measured): RSS says nothing here
+  GTEST_SKIP() << "peak RSS is not the program's memory under AddressSanitizer";
+#endif
   constexpr int kCases = 500;
   constexpr double kMaxBytesPerCase = 16e3;
   const fs::path dir = scratch("lazy_memory");

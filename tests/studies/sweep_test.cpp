@@ -1,4 +1,4 @@
-// Sweeps: grid parsing and expansion, validation of every case before any
+// Sweeps: grid parsing and expansion, validation of every grid value before any
 // runs, and small real sweeps through runSweep (results.csv, sweep.json,
 // kept cases, a divergent case).
 #include <cmath>

@@ -1,7 +1,7 @@
 #pragma once
 /// Parameter sweeps: the cartesian product of grids over scenario keys, every
-/// case validated before any runs, then run in parallel (one System and Data
-/// per case). Writes DIR/results.csv and DIR/sweep.json
+/// grid value checked before any case runs, then the cases loaded and run in
+/// parallel as workers take them (one System and Data per case). Writes DIR/results.csv and DIR/sweep.json
 /// (docs/output_formats.md) through a StudyTable (studies/study_table.hpp):
 /// each finished case is in DIR/journal.csv at once, --resume continues a
 /// killed sweep, and results.csv is bitwise the same for any --jobs. The

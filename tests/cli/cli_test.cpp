@@ -14,66 +14,26 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_util.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+namespace clitest = snakesim::clitest;
 
 constexpr int kExitOk = 0;
 constexpr int kExitError = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitIncomplete = 3;
 
-// A scratch folder per test, so ctest may run them in parallel.
-fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(SNAKESIM_TEST_TMP) / "cli_test" / fmt::format("{}.{}", info->test_suite_name(), info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using clitest::CliResult;
+using clitest::countLines;
+using clitest::quote;
+using clitest::runCli;
+using clitest::slurp;
+using clitest::writeFile;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs the binary in `cwd` with `args` (already quoted as needed).
-CliResult runCli(const fs::path& cwd, const std::string& args) {
-  const fs::path out = cwd / "stdout.txt", err = cwd / "stderr.txt";
-  const std::string cmd = fmt::format("cd {} && {} {} > {} 2> {} < /dev/null", quote(cwd.string()),
-                                      quote(SNAKESIM_BINARY), args, quote(out.string()), quote(err.string()));
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-fs::path writeFile(const fs::path& dir, const std::string& name, const std::string& text) {
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
-  return p;
-}
-
-size_t countLines(const std::string& s) {
-  size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+fs::path scratch() { return clitest::scratch("cli_test"); }
 
 // 3 links, 0.1 s: a run of a few milliseconds.
 const char* kShort = R"(name: short_run
@@ -116,7 +76,7 @@ const std::vector<BadCli> kBad = {
 TEST(CliBadInput, ValidateAndRunExitTwoWithOneMessage) {
   const fs::path dir = scratch();
   for (const auto& c : kBad) {
-    writeFile(dir, "bad.yaml", c.yaml);
+    writeFile(dir / "bad.yaml", c.yaml);
     for (const char* cmd : {"validate", "run"}) {
       const std::string out = std::string(cmd) == "run" ? fmt::format("--out out_{}", cmd) : "";
       const CliResult r = runCli(dir, fmt::format("{} bad.yaml {} {}", cmd, c.extra, out));
@@ -140,7 +100,7 @@ TEST(CliBadInput, MissingFile) {
 
 TEST(CliBadInput, BadCommandLinesAreBadInput) {
   const fs::path dir = scratch();
-  writeFile(dir, "ok.yaml", kShort);
+  writeFile(dir / "ok.yaml", kShort);
   for (const char* args : {"", "frobnicate", "run", "run ok.yaml --no-such-option", "sweep ok.yaml --out x",
                            "sweep ok.yaml --grid gait.alpha=[0.1] --out x --jobs -1"}) {
     const CliResult r = runCli(dir, args);
@@ -151,7 +111,7 @@ TEST(CliBadInput, BadCommandLinesAreBadInput) {
 
 TEST(CliBadInput, BadGridIsBadInputBeforeAnyCaseRuns) {
   const fs::path dir = scratch();
-  writeFile(dir, "ok.yaml", kShort);
+  writeFile(dir / "ok.yaml", kShort);
   CliResult r = runCli(dir, "sweep ok.yaml --grid gait.alpha=0.1:0.3:0 --out sw");
   EXPECT_EQ(r.code, kExitBadInput) << r.err;
   EXPECT_EQ(r.err.rfind("snakesim: error: --grid: gait.alpha: step must not be 0", 0), 0u) << r.err;
@@ -166,7 +126,7 @@ TEST(CliBadInput, BadGridIsBadInputBeforeAnyCaseRuns) {
 
 TEST(CliValidate, PrintsOkAndExitsZero) {
   const fs::path dir = scratch();
-  writeFile(dir, "ok.yaml", kShort);
+  writeFile(dir / "ok.yaml", kShort);
   const CliResult r = runCli(dir, "validate ok.yaml --set robot.links=5");
   EXPECT_EQ(r.code, kExitOk) << r.err;
   EXPECT_EQ(r.out.rfind("ok: short_run (5 links, ", 0), 0u) << r.out;
@@ -191,7 +151,7 @@ TEST(CliValidate, EveryExperimentFileIsValid) {
 
 TEST(CliRun, WritesTrajectoryAndSummary) {
   const fs::path dir = scratch();
-  writeFile(dir, "ok.yaml", kShort);
+  writeFile(dir / "ok.yaml", kShort);
   const CliResult r = runCli(dir, "run ok.yaml --out result --set gait.alpha=0.4");
   ASSERT_EQ(r.code, kExitOk) << r.err;
   EXPECT_NE(r.out.find("forward velocity"), std::string::npos) << r.out;
@@ -216,7 +176,7 @@ TEST(CliRun, WritesTrajectoryAndSummary) {
 
 TEST(CliRun, DefaultOutputFolderIsOutSlashName) {
   const fs::path dir = scratch();
-  writeFile(dir, "ok.yaml", kShort);
+  writeFile(dir / "ok.yaml", kShort);
   const CliResult r = runCli(dir, "run ok.yaml");
   ASSERT_EQ(r.code, kExitOk) << r.err;
   EXPECT_TRUE(fs::exists(dir / "out" / "short_run" / "trajectory.csv"));
@@ -226,7 +186,7 @@ TEST(CliRun, DefaultOutputFolderIsOutSlashName) {
 TEST(CliRun, DivergenceExitsThreeAndMarksTheSummary) {
   const fs::path dir = scratch();
   // viscous friction of 1e5 1/s with a 1 ms RK4 step: unstable, blows up in a few steps
-  writeFile(dir, "div.yaml",
+  writeFile(dir / "div.yaml",
             "name: diverges\nrobot: {links: 3}\nenvironment: {ground: {model: viscous, c_t: 1.0e5, c_n: 1.0e5}}\n"
             "gait: {type: serpenoid, alpha: 0.3, speed: 0.2}\nintegrator: {dt: 1.0e-3}\nrun: {duration: 1}\n");
   const CliResult r = runCli(dir, "run div.yaml --out d");
@@ -245,7 +205,7 @@ TEST(CliRun, DivergenceExitsThreeAndMarksTheSummary) {
 
 TEST(CliSweep, RunsTheGridAndWritesResults) {
   const fs::path dir = scratch();
-  writeFile(dir, "ok.yaml", kShort);
+  writeFile(dir / "ok.yaml", kShort);
   const CliResult r = runCli(dir, "sweep ok.yaml --grid gait.alpha=0.2:0.3:0.1 --grid 'robot.links=[3]' --set run.duration=0.05 "
                             "--out sw --jobs 2 --keep-cases");
   ASSERT_EQ(r.code, kExitOk) << r.err;
@@ -259,7 +219,7 @@ TEST(CliSweep, RunsTheGridAndWritesResults) {
 
 TEST(CliReport, WritesTheReportOrSaysWhy) {
   const fs::path dir = scratch();
-  writeFile(dir, "ok.yaml", kShort);
+  writeFile(dir / "ok.yaml", kShort);
   ASSERT_EQ(runCli(dir, "run ok.yaml --out res").code, kExitOk);
   const CliResult r = runCli(dir, "report res");
   if (r.code == kExitOk) {

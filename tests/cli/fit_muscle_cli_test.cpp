@@ -16,9 +16,12 @@
 
 #include "snakesim/actuators/pneumatic_muscle.hpp"
 
+#include "cli/cli_util.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+namespace clitest = snakesim::clitest;
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
@@ -26,37 +29,11 @@ constexpr int kExitBadInput = 2;
 constexpr double kCoefTol = 1e-6;
 constexpr double kGravity = 9.81;
 
-fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::path(SNAKESIM_TEST_TMP) / "fit_muscle_cli_test" / fmt::format("{}.{}", info->test_suite_name(), info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using clitest::CliResult;
+using clitest::runCli;
+using clitest::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-};
-
-CliResult runCli(const fs::path& cwd, const std::string& args) {
-  const std::string cmd = fmt::format("cd '{}' && '{}' {} > stdout.txt 2> stderr.txt < /dev/null", cwd.string(),
-                                      SNAKESIM_BINARY, args);
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(cwd / "stdout.txt");
-  r.err = slurp(cwd / "stderr.txt");
-  return r;
-}
+fs::path scratch() { return clitest::scratch("fit_muscle_cli_test"); }
 
 // Isotonic rows (hung weights 0-500 g, 20-200 kPa, paper 003 sec. 5) from
 // coefficients that differ from the paper's, in a shuffled column order.

@@ -15,24 +15,17 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "cli/cli_util.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+namespace clitest = snakesim::clitest;
 
 constexpr int kExitBadInput = 2;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using clitest::quote;
+using clitest::slurp;
 
 struct Case {
   const char* label;

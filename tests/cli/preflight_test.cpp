@@ -20,9 +20,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_util.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+namespace clitest = snakesim::clitest;
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
@@ -35,57 +38,14 @@ constexpr size_t kShortMessageMax = 200;
 // (measured 187 MB for 10 steps; the dense mass matrix alone was 80 GB).
 constexpr long kMaxLinksPeakKb = 1024 * 1024;
 
-fs::path scratch() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir =
-      fs::path(SNAKESIM_TEST_TMP) / "preflight_test" / fmt::format("{}.{}", info->test_suite_name(), info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using clitest::CliResult;
+using clitest::countLines;
+using clitest::quote;
+using clitest::runCli;
+using clitest::slurp;
+using clitest::writeFile;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-struct CliResult {
-  int code = -1;
-  std::string out, err;
-  double wall_s = 0.0;
-};
-
-CliResult runCli(const fs::path& cwd, const std::string& args) {
-  const fs::path out = cwd / "stdout.txt", err = cwd / "stderr.txt";
-  const std::string cmd = fmt::format("cd {} && {} {} > {} 2> {} < /dev/null", quote(cwd.string()),
-                                      quote(SNAKESIM_BINARY), args, quote(out.string()), quote(err.string()));
-  const auto t0 = std::chrono::steady_clock::now();
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
-
-size_t countLines(const std::string& s) {
-  size_t n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+fs::path scratch() { return clitest::scratch("preflight_test"); }
 
 // Every entry directly in `dir` (the scenario and whatever a run left).
 std::vector<std::string> entries(const fs::path& dir) {

@@ -21,6 +21,20 @@ const METRIC_HELP = {
   mean_normal_slip_m_per_s: 'normal-direction slip rate',
   normal_slip_distance_m: 'normal-direction slip distance per link',
   locomotive_efficiency: 'paper 004 eq 13',
+  com_start_m: 'p_CM(0)',
+  com_end_m: 'p_CM(T)',
+  forward_direction: 'e_forward: the unit vector of the scenario\'s forward direction',
+  gait_cycles: 'whole gait periods in the run',
+  energy_per_distance_printed_J_per_m: 'paper 002 eq 14 as printed: ∫ Σ τᵢ ωᵢ dt / distance (link rates, signed)',
+  energy_per_distance_net_J_per_m: 'paper 002 eq 14 as net joint work: energy_net / distance',
+  joint_limit_energy_J: 'energy the joint end stops took (0 without stops)',
+  self_intersection_events: 'times two non-adjacent links started to cross',
+  self_intersection_time_s: 'time spent with the body crossed',
+  self_intersecting: '1 when the body crossed itself at any check',
+  climbed: 'stair runs (paper 000 sec. 4.2): the tail tip passed the stair\'s far edge',
+  climb_time_s: 'when the tail tip passed the stair\'s far edge',
+  stuck_time_s: 'start of the first stall: CoM x under 1 cm up in 10 s',
+  climbing_speed_m_per_s: 'forward velocity of a run that climbed the stair',
 };
 
 function valueText(v) {

@@ -270,6 +270,8 @@ export async function checkRunReport(context, dir, c, opts) {
   // Metrics table and scenario.
   const rows = await page.$$eval('#metrics-table tbody tr', (r) => r.length);
   c.ok(rows === Object.keys(summary.metrics || {}).length, `${name}: metrics table lists every metric of summary.json`, `${rows}`);
+  const untitled = await page.$$eval('#metrics-table tbody tr', (r) => r.filter((tr) => !tr.title).map((tr) => tr.cells[0].textContent));
+  c.ok(untitled.length === 0, `${name}: every metric row says what it means (hover text)`, untitled.join(', '));
   if (typeof summary.scenario_yaml === 'string' && summary.scenario_yaml.length) {
     const yaml = await page.textContent('#scenario-yaml');
     c.ok(yaml.trim() === summary.scenario_yaml.trim(), `${name}: shows the resolved scenario YAML`);

@@ -220,3 +220,64 @@ export function screenshotDir(dir) {
   fs.mkdirSync(dir, {recursive: true});
   return dir;
 }
+
+/// The command line of a report test: `OWN... -- SNAKESIM_ARGS...`, where OWN
+/// holds --snakesim BIN --work DIR --shots DIR --name NAME and the test's own
+/// flags (read with get / has).
+export function testArgs(argv, defaultName) {
+  const sep = argv.indexOf('--');
+  const own = sep >= 0 ? argv.slice(0, sep) : argv;
+  const get = (k) => (own.includes(k) ? own[own.indexOf(k) + 1] : null);
+  return {snakesim: get('--snakesim'), work: get('--work'), shots: get('--shots'), name: get('--name') || defaultName,
+    args: sep >= 0 ? argv.slice(sep + 1) : [], get, has: (k) => own.includes(k)};
+}
+
+/// Runs one report test: a watchdog of `timeoutS`, a fresh WORK/NAME folder
+/// and the screenshot folder, then `body({c, out, shots, openBrowser})`. An
+/// exception fails the test ("ran to the end"); the browser is always closed
+/// and the process exits with the checks' status.
+export async function reportTest(opt, timeoutS, body) {
+  const c = new Checks(`report ${opt.name}`);
+  let browser = null;
+  watchdog(timeoutS, async () => browser && browser.close());
+  try {
+    const out = path.join(opt.work, opt.name);
+    fs.rmSync(out, {recursive: true, force: true});
+    fs.mkdirSync(opt.work, {recursive: true});
+    const shots = screenshotDir(opt.shots);
+    const openBrowser = async () => {
+      browser = await launchBrowser();
+      return browser;
+    };
+    await body({c, out, shots, openBrowser});
+  } catch (err) {
+    c.ok(false, `${opt.name}: test ran to the end`, err && err.stack);
+  } finally {
+    if (browser) await browser.close();
+  }
+  c.finish();
+}
+
+/// Clicks the save-PNG button `selector`, keeps the download as
+/// SHOTS/NAME_saved_plot.png and checks it decodes as a PNG.
+export async function checkSavedPng(page, selector, shots, name, c) {
+  await page.locator(selector).scrollIntoViewIfNeeded();
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  const bytes = fs.readFileSync(await dl.path());
+  fs.writeFileSync(path.join(shots, `${name}_saved_plot.png`), bytes);
+  try {
+    const img = decodePng(bytes);
+    c.ok(img.width > 0 && img.height > 0, `${name}: saved PNG is a valid image`, `${img.width}x${img.height}`);
+  } catch (err) {
+    c.ok(false, `${name}: saved PNG is a valid image`, err.message);
+  }
+}
+
+/// A full-page screenshot SHOTS/NAME_page.png, the check that no console
+/// error came while interacting, and the page closed.
+export async function finishPage(page, errors, shots, name, c) {
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({path: path.join(shots, `${name}_page.png`), fullPage: true});
+  c.ok(errors.length === 0, `${name}: still no console errors after interacting`, errors.join(' | '));
+  await page.close();
+}

@@ -22,7 +22,7 @@
 
 import fs from 'node:fs';
 import path from 'node:path';
-import {Checks, launchBrowser, openReport, readCsv, runSnakesim, screenshotDir, watchdog} from './harness.mjs';
+import {openReport, readCsv, reportTest, runSnakesim, testArgs} from './harness.mjs';
 import {checkRunReport} from './run_checks.mjs';
 
 const TEST_TIMEOUT_S = 540;
@@ -40,23 +40,8 @@ const PRESSURISED = 0.9;
 /// Pairs of lines compared for colour order differ by more than this fraction of the supply.
 const ORDER_GAP = 0.2;
 
-function parseArgs(argv) {
-  const sep = argv.indexOf('--');
-  const own = sep >= 0 ? argv.slice(0, sep) : argv;
-  const get = (k) => (own.includes(k) ? own[own.indexOf(k) + 1] : null);
-  return {snakesim: get('--snakesim'), work: get('--work'), shots: get('--shots'), name: get('--name') || 'muscle',
-    args: sep >= 0 ? argv.slice(sep + 1) : []};
-}
-
-const opt = parseArgs(process.argv.slice(2));
-const c = new Checks(`report ${opt.name}`);
-let browser = null;
-watchdog(TEST_TIMEOUT_S, async () => browser && browser.close());
-try {
-  const out = path.join(opt.work, opt.name);
-  fs.rmSync(out, {recursive: true, force: true});
-  fs.mkdirSync(opt.work, {recursive: true});
-  const shots = screenshotDir(opt.shots);
+const opt = testArgs(process.argv.slice(2), 'muscle');
+await reportTest(opt, TEST_TIMEOUT_S, async ({c, out, shots, openBrowser}) => {
   runSnakesim(opt.snakesim, [...opt.args, '--out', out]);
   if (!opt.args.includes('--report')) runSnakesim(opt.snakesim, ['report', out]);
 
@@ -72,7 +57,7 @@ try {
   c.ok(lines.every((l) => l.value_range[0] === 0 && l.value_range[1] === supply && pressureCols.includes(l.value_column)),
     'every line is coloured by its pressure column, from 0 Pa to the supply pressure');
 
-  browser = await launchBrowser();
+  const browser = await openBrowser();
   const {page, errors} = await openReport(browser.context, path.join(out, 'report.html'));
   c.ok(errors.length === 0, 'no console errors', errors.join(' | '));
   await page.selectOption('#view-mode', 'fixed');
@@ -167,9 +152,4 @@ try {
   await page.close();
   // The rest of the report, as for every run.
   await checkRunReport(browser.context, out, c, {name: opt.name, shots, motion: true});
-} catch (err) {
-  c.ok(false, `${opt.name}: test ran to the end`, err && err.stack);
-} finally {
-  if (browser) await browser.close();
-}
-c.finish();
+});

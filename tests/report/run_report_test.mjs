@@ -12,21 +12,18 @@
 
 import fs from 'node:fs';
 import path from 'node:path';
-import {Checks, launchBrowser, runSnakesim, screenshotDir, watchdog} from './harness.mjs';
+import {reportTest, runSnakesim, testArgs} from './harness.mjs';
 import {checkRunReport} from './run_checks.mjs';
 
 const TEST_TIMEOUT_S = 540;
 
+/// testArgs, with --diverge and the run after --else (FALLBACK_ARGS) split off.
 function parseArgs(argv) {
-  const sep = argv.indexOf('--');
-  const own = sep >= 0 ? argv.slice(0, sep) : argv;
-  let rest = sep >= 0 ? argv.slice(sep + 1) : [];
-  const get = (k) => (own.includes(k) ? own[own.indexOf(k) + 1] : null);
-  const elseAt = rest.indexOf('--else');
-  const fallback = elseAt >= 0 ? rest.slice(elseAt + 1) : null;
-  if (elseAt >= 0) rest = rest.slice(0, elseAt);
-  return {snakesim: get('--snakesim'), work: get('--work'), shots: get('--shots'), name: get('--name') || 'run',
-    diverge: own.includes('--diverge'), args: rest, fallback};
+  const opt = testArgs(argv, 'run');
+  const elseAt = opt.args.indexOf('--else');
+  const fallback = elseAt >= 0 ? opt.args.slice(elseAt + 1) : null;
+  if (elseAt >= 0) opt.args = opt.args.slice(0, elseAt);
+  return {...opt, diverge: opt.has('--diverge'), fallback};
 }
 
 /// Marks a copy of a completed run as diverged: summary "completed": false
@@ -50,14 +47,7 @@ function craftDiverged(src, dst) {
 }
 
 const opt = parseArgs(process.argv.slice(2));
-const c = new Checks(`report ${opt.name}`);
-let browser = null;
-watchdog(TEST_TIMEOUT_S, async () => browser && browser.close());
-try {
-  const out = path.join(opt.work, opt.name);
-  fs.rmSync(out, {recursive: true, force: true});
-  fs.mkdirSync(opt.work, {recursive: true});
-  const shots = screenshotDir(opt.shots);
+await reportTest(opt, TEST_TIMEOUT_S, async ({c, out, shots, openBrowser}) => {
   const args = [...opt.args, '--out', out];
   const r = runSnakesim(opt.snakesim, args, {allowFail: opt.diverge});
   let dir = out;
@@ -79,11 +69,6 @@ try {
   } else if (!opt.args.includes('--report')) {
     runSnakesim(opt.snakesim, ['report', dir]);
   }
-  browser = await launchBrowser();
+  const browser = await openBrowser();
   await checkRunReport(browser.context, dir, c, {name: opt.name, shots, motion: !opt.diverge});
-} catch (err) {
-  c.ok(false, `${opt.name}: test ran to the end`, err && err.stack);
-} finally {
-  if (browser) await browser.close();
-}
-c.finish();
+});

@@ -21,7 +21,7 @@
 
 import fs from 'node:fs';
 import path from 'node:path';
-import {Checks, decodePng, launchBrowser, openReport, readCsv, runSnakesim, screenshotDir, watchdog} from './harness.mjs';
+import {checkSavedPng, finishPage, openReport, readCsv, reportTest, runSnakesim, testArgs} from './harness.mjs';
 
 const TEST_TIMEOUT_S = 540;
 /// Plotted values come from the same doubles as the files (JSON round trip).
@@ -32,13 +32,7 @@ const MEAN_REL_TOL = 1e-9;
 const CELL6_REL_TOL = 1e-5;
 const CELL4_REL_TOL = 1e-3;
 
-const argv = process.argv.slice(2);
-const sep = argv.indexOf('--');
-const get = (k) => (argv.indexOf(k) >= 0 && argv.indexOf(k) < sep ? argv[argv.indexOf(k) + 1] : null);
-const opt = {snakesim: get('--snakesim'), work: get('--work'), shots: get('--shots'), name: get('--name') || 'study', args: argv.slice(sep + 1)};
-const c = new Checks(`report ${opt.name}`);
-let browser = null;
-watchdog(TEST_TIMEOUT_S, async () => browser && browser.close());
+const opt = testArgs(process.argv.slice(2), 'study');
 
 const safeId = (t) => String(t).replace(/[^A-Za-z0-9_-]/g, '_');
 const close = (a, b, rel) => (Number.isFinite(a) && Number.isFinite(b) ? Math.abs(a - b) <= rel * Math.abs(b) + 1e-300 : Object.is(a, b));
@@ -60,7 +54,7 @@ async function plotData(page, id) {
   }, id);
 }
 
-async function checkTaguchi(page, out) {
+async function checkTaguchi(page, out, c) {
   const effects = records(readCsv(path.join(out, 'main_effects.csv')));
   const anova = records(readCsv(path.join(out, 'anova.csv')));
   const design = records(readCsv(path.join(out, 'design.csv')));
@@ -140,7 +134,7 @@ async function checkTaguchi(page, out) {
   return `#${safeId(`me-sn-${factors[0]}`)} .btn-png`;
 }
 
-async function checkSearch(page, out) {
+async function checkSearch(page, out, c) {
   const summaryName = fs.existsSync(path.join(out, 'optimise.json')) ? 'optimise.json' : 'search.json';
   const summary = JSON.parse(fs.readFileSync(path.join(out, summaryName), 'utf8'));
   const study = JSON.parse(fs.readFileSync(path.join(out, 'study.json'), 'utf8'));
@@ -174,41 +168,19 @@ async function checkSearch(page, out) {
   return '#search-progress .btn-png';
 }
 
-try {
-  const out = path.join(opt.work, opt.name);
-  fs.rmSync(out, {recursive: true, force: true});
-  fs.mkdirSync(opt.work, {recursive: true});
-  const shots = screenshotDir(opt.shots);
+await reportTest(opt, TEST_TIMEOUT_S, async ({c, out, shots, openBrowser}) => {
   runSnakesim(opt.snakesim, [...opt.args, '--out', out]);
   runSnakesim(opt.snakesim, ['report', out]);
   const taguchi = fs.existsSync(path.join(out, 'optimum.json'));
 
-  browser = await launchBrowser();
+  const browser = await openBrowser();
   const {page, requests, errors, loadMs} = await openReport(browser.context, path.join(out, 'report.html'));
   console.log(`  ${opt.name}: ${taguchi ? 'taguchi' : 'search'} page ready after ${loadMs} ms`);
   c.ok(requests.length === 0, `${opt.name}: no network requests`, requests.join(' '));
   c.ok(errors.length === 0, `${opt.name}: no console errors`, errors.join(' | '));
   const kind = await page.evaluate(() => window.snakesimReport.kind);
   c.ok(kind === (taguchi ? 'taguchi' : 'search'), `${opt.name}: page kind ${kind}`);
-  const target = taguchi ? await checkTaguchi(page, out) : await checkSearch(page, out);
-
-  await page.locator(target).scrollIntoViewIfNeeded();
-  const [dl] = await Promise.all([page.waitForEvent('download'), page.click(target)]);
-  const bytes = fs.readFileSync(await dl.path());
-  fs.writeFileSync(path.join(shots, `${opt.name}_saved_plot.png`), bytes);
-  try {
-    const img = decodePng(bytes);
-    c.ok(img.width > 0 && img.height > 0, `${opt.name}: saved PNG is a valid image`, `${img.width}x${img.height}`);
-  } catch (err) {
-    c.ok(false, `${opt.name}: saved PNG is a valid image`, err.message);
-  }
-  await page.evaluate(() => window.scrollTo(0, 0));
-  await page.screenshot({path: path.join(shots, `${opt.name}_page.png`), fullPage: true});
-  c.ok(errors.length === 0, `${opt.name}: still no console errors after interacting`, errors.join(' | '));
-  await page.close();
-} catch (err) {
-  c.ok(false, `${opt.name}: test ran to the end`, err && err.stack);
-} finally {
-  if (browser) await browser.close();
-}
-c.finish();
+  const target = taguchi ? await checkTaguchi(page, out, c) : await checkSearch(page, out, c);
+  await checkSavedPng(page, target, shots, opt.name, c);
+  await finishPage(page, errors, shots, opt.name, c);
+});

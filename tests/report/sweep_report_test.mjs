@@ -11,7 +11,7 @@
 
 import fs from 'node:fs';
 import path from 'node:path';
-import {Checks, decodePng, launchBrowser, openReport, readCsv, runSnakesim, screenshotDir, watchdog} from './harness.mjs';
+import {checkSavedPng, finishPage, openReport, readCsv, reportTest, runSnakesim, testArgs} from './harness.mjs';
 
 const TEST_TIMEOUT_S = 540;
 const BEST_METRIC = 'forward_velocity_m_per_s';
@@ -20,18 +20,8 @@ function plotId(prefix, ...parts) {
   return `${prefix}-${parts.join('-')}`.replace(/[^A-Za-z0-9_-]/g, '_');
 }
 
-const argv = process.argv.slice(2);
-const sep = argv.indexOf('--');
-const get = (k) => (argv.indexOf(k) >= 0 && argv.indexOf(k) < sep ? argv[argv.indexOf(k) + 1] : null);
-const opt = {snakesim: get('--snakesim'), work: get('--work'), shots: get('--shots'), name: get('--name') || 'sweep', args: argv.slice(sep + 1)};
-const c = new Checks(`report ${opt.name}`);
-let browser = null;
-watchdog(TEST_TIMEOUT_S, async () => browser && browser.close());
-try {
-  const out = path.join(opt.work, opt.name);
-  fs.rmSync(out, {recursive: true, force: true});
-  fs.mkdirSync(opt.work, {recursive: true});
-  const shots = screenshotDir(opt.shots);
+const opt = testArgs(process.argv.slice(2), 'sweep');
+await reportTest(opt, TEST_TIMEOUT_S, async ({c, out, shots, openBrowser}) => {
   runSnakesim(opt.snakesim, [...opt.args, '--out', out]);
   runSnakesim(opt.snakesim, ['report', out]);
 
@@ -51,7 +41,7 @@ try {
     if (completed(r) && Number.isFinite(v) && (best === null || v > best.v)) best = {v, k: Number(r[col('case')]), row: r};
   }
 
-  browser = await launchBrowser();
+  const browser = await openBrowser();
   const {page, requests, errors, loadMs} = await openReport(browser.context, path.join(out, 'report.html'));
   console.log(`  ${opt.name}: ${rows.length} cases, ${params.length} parameters, ${metrics.length} metrics; page ready after ${loadMs} ms`);
   c.ok(requests.length === 0, `${opt.name}: no network requests`, requests.join(' '));
@@ -111,23 +101,6 @@ try {
 
   // A saved PNG (of a heat map when there is one) is a valid image.
   const target = params.length === 2 ? `#${plotId('heat', metrics[0])} .btn-png` : `#${plotId('plot', params[0], metrics[0])} .btn-png`;
-  await page.locator(target).scrollIntoViewIfNeeded();
-  const [dl] = await Promise.all([page.waitForEvent('download'), page.click(target)]);
-  const bytes = fs.readFileSync(await dl.path());
-  fs.writeFileSync(path.join(shots, `${opt.name}_saved_plot.png`), bytes);
-  try {
-    const img = decodePng(bytes);
-    c.ok(img.width > 0 && img.height > 0, `${opt.name}: saved PNG is a valid image`, `${img.width}x${img.height}`);
-  } catch (err) {
-    c.ok(false, `${opt.name}: saved PNG is a valid image`, err.message);
-  }
-  await page.evaluate(() => window.scrollTo(0, 0));
-  await page.screenshot({path: path.join(shots, `${opt.name}_page.png`), fullPage: true});
-  c.ok(errors.length === 0, `${opt.name}: still no console errors after interacting`, errors.join(' | '));
-  await page.close();
-} catch (err) {
-  c.ok(false, `${opt.name}: test ran to the end`, err && err.stack);
-} finally {
-  if (browser) await browser.close();
-}
-c.finish();
+  await checkSavedPng(page, target, shots, opt.name, c);
+  await finishPage(page, errors, shots, opt.name, c);
+});

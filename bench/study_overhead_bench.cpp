@@ -76,48 +76,53 @@ SweepOptions shortStudy(const std::string& dir) {
   return o;
 }
 
-void BM_StudyOfShortCases(benchmark::State& state) {
-  const SweepOptions o = shortStudy(g_dir + "/short");
-  double wall = 0.0, cpu = 0.0, case_sum = 0.0;
+// Wall and process-CPU seconds summed over the benchmark's iterations, each
+// timed around body() (manual time: the iteration's wall time).
+struct Timed {
+  double wall = 0.0, cpu = 0.0;
   long n = 0;
+};
+template <class Body>
+Timed timeIterations(benchmark::State& state, Body body) {
+  Timed t;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = processCpuSeconds();
-    const SweepResult res = runSweep(g_scenario, o);
-    cpu += processCpuSeconds() - c0;
+    body();
+    t.cpu += processCpuSeconds() - c0;
     const double dt = seconds(t0);
     state.SetIterationTime(dt);
-    wall += dt;
+    t.wall += dt;
+    ++t.n;
+  }
+  return t;
+}
+
+void BM_StudyOfShortCases(benchmark::State& state) {
+  const SweepOptions o = shortStudy(g_dir + "/short");
+  double case_sum = 0.0;
+  const Timed t = timeIterations(state, [&] {
+    const SweepResult res = runSweep(g_scenario, o);
     for (const auto& c : res.cases) case_sum += c.wall_time_s;
     if (res.completed != kShortCases) state.SkipWithError("a short case did not complete");
-    ++n;
-  }
-  state.counters["per_case_ms"] = 1e3 * wall / (n * kShortCases);
-  state.counters["per_case_cpu_ms"] = 1e3 * cpu / (n * kShortCases);
+  });
+  state.counters["per_case_ms"] = 1e3 * t.wall / (t.n * kShortCases);
+  state.counters["per_case_cpu_ms"] = 1e3 * t.cpu / (t.n * kShortCases);
   // the cases' own wall times (timings.csv: System build and simulation)
-  state.counters["case_timing_ms"] = 1e3 * case_sum / (n * kShortCases);
+  state.counters["case_timing_ms"] = 1e3 * case_sum / (t.n * kShortCases);
 }
 BENCHMARK(BM_StudyOfShortCases)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(kStudyIterations);
 
 void BM_SimulateShortCase(benchmark::State& state) {
   const Scenario sc = loadScenario(g_scenario, {Override{"run.duration", shortDuration(), "bench"}});
   const auto system = buildSystem(sc);
-  double wall = 0.0, cpu = 0.0;
-  long n = 0;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = processCpuSeconds();
+  const Timed t = timeIterations(state, [&] {
     Data data = initialData(sc, *system);
     const RunResult r = runScenario(sc, *system, data);
     benchmark::DoNotOptimize(r);
-    cpu += processCpuSeconds() - c0;
-    const double dt = seconds(t0);
-    state.SetIterationTime(dt);
-    wall += dt;
-    ++n;
-  }
-  state.counters["per_case_ms"] = 1e3 * wall / n;
-  state.counters["per_case_cpu_ms"] = 1e3 * cpu / n;
+  });
+  state.counters["per_case_ms"] = 1e3 * t.wall / t.n;
+  state.counters["per_case_cpu_ms"] = 1e3 * t.cpu / t.n;
 }
 BENCHMARK(BM_SimulateShortCase)->UseManualTime()->Unit(benchmark::kMillisecond);
 
@@ -127,21 +132,12 @@ void BM_FullCase(benchmark::State& state) {
   o.out_dir = g_dir + "/full";
   o.jobs = 1;
   o.folder_mode = FolderMode::Force;
-  double wall = 0.0, cpu = 0.0;
-  long n = 0;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = processCpuSeconds();
+  const Timed t = timeIterations(state, [&] {
     const SweepResult res = runSweep(g_scenario, o);
-    cpu += processCpuSeconds() - c0;
-    const double dt = seconds(t0);
-    state.SetIterationTime(dt);
-    wall += dt;
     if (res.completed != 1) state.SkipWithError("the full case did not complete");
-    ++n;
-  }
-  state.counters["case_s"] = wall / n;
-  state.counters["case_cpu_s"] = cpu / n;
+  });
+  state.counters["case_s"] = t.wall / t.n;
+  state.counters["case_cpu_s"] = t.cpu / t.n;
 }
 BENCHMARK(BM_FullCase)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(kFullIterations);
 

@@ -474,39 +474,26 @@ PYBIND11_MODULE(_snakesim, m) {
         if (jobs < 0) throw py::value_error("jobs: expected an int >= 0 (0 = all cores), got " + std::to_string(jobs));
         std::vector<GridAxis> axes = gridOf(grid);
         std::vector<Override> ovs = overridesOf(set, "--set");
-        std::vector<std::vector<Override>> case_values;
-        std::vector<CaseResult> cases;
+        // runSweep's checks (each grid value before any case; combinations as
+        // their cases run), writing nothing
+        SweepOptions opt;
+        opt.grid = axes;
+        opt.overrides = ovs;
+        opt.jobs = jobs;
+        SweepResult res;
         if (py::isinstance<py::str>(scenario) || py::hasattr(scenario, "__fspath__")) {
-          // a file: runSweep (its checks), writing nothing
-          SweepOptions opt;
-          opt.grid = axes;
-          opt.overrides = ovs;
-          opt.jobs = jobs;
           const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario));
-          SweepResult res;
-          {
-            py::gil_scoped_release release;
-            res = runSweep(path, opt);
-          }
-          case_values = std::move(res.case_values);
-          cases = std::move(res.cases);
+          py::gil_scoped_release release;
+          res = runSweep(path, opt);
         } else {
-          // a Scenario: its resolved YAML with each case's values
+          // a Scenario: its resolved YAML, each case made from it with the case's values
           const Scenario& sc = scenario.cast<const Scenario&>();
-          if (axes.empty()) throw InputError("--grid", 0, "", "a sweep needs at least one grid key");
-          case_values = expandGrid(axes);
           const std::string text = resolvedYaml(sc);
           const std::string file = sc.file.empty() ? sc.name : sc.file;
-          std::vector<Scenario> scs;
-          for (const auto& cv : case_values) {
-            std::vector<Override> all = ovs;
-            all.insert(all.end(), cv.begin(), cv.end());
-            scs.push_back(parseScenario(text, file, all));
-          }
           py::gil_scoped_release release;
-          cases = runCases(scs, jobs, false);
+          res = runSweepText(text, file, opt);
         }
-        return sweepTable(axes, case_values, cases);
+        return sweepTable(axes, res.case_values, res.cases);
       },
       py::arg("scenario"), py::arg("grid"), py::arg("set"), py::arg("jobs"));
 

@@ -125,10 +125,13 @@ Result.to_pandas = _to_pandas
 def sweep(scenario, grid, set=None, jobs=0):
     """sweep(scenario, grid, set=None, jobs=0) -> dict of arrays
 
-    Runs the cartesian product of `grid` as `snakesim sweep` does (every case
-    validated before any runs, cases on `jobs` threads, 0 = all cores; the
-    results do not depend on jobs), writing no files. The GIL is released
-    while it runs.
+    Runs the cartesian product of `grid` as `snakesim sweep` does, writing no
+    files: each grid value is checked before any case runs (with the other
+    keys at their first value; a bad value raises InputError), each case is
+    made from the scenario when it runs, and a combination that the scenario
+    rules refuse is a failed case (completed False, the message in
+    "failure"). Cases run on `jobs` threads (0 = all cores; the results do
+    not depend on jobs). The GIL is released while it runs.
 
     scenario: a file path (as the CLI takes it) or a Scenario.
     grid: {dotted key: values}, values a list (e.g. [0.3, 0.5]) or a string

@@ -26,6 +26,19 @@ def test_sweep_table_matches_single_runs(demo_path):
     assert np.array_equal(again["forward_velocity_m_per_s"], v)
 
 
+@pytest.mark.parametrize("as_object", [False, True])
+def test_sweep_refused_combination_is_a_failed_case(demo_path, as_object):
+    # each value is sound with the other key at its first value; the last case
+    # has dt = 2e-4 s longer than its 1.5e-4 s run: that case fails, the others run
+    short = {"robot.links": 3, "output.rate": 0}
+    scenario = snakesim.load(demo_path, set=short) if as_object else demo_path
+    table = snakesim.sweep(scenario, grid={"run.duration": [0.05, 0.00015], "integrator.dt": [1.0e-4, 2.0e-4]},
+                           set=None if as_object else short)
+    assert table["completed"].tolist() == [True, True, True, False]
+    assert "integrator.dt" in table["failure"][3]
+    assert np.isnan(table["forward_velocity_m_per_s"][3]) and np.isfinite(table["forward_velocity_m_per_s"][:3]).all()
+
+
 def test_sweep_bad_grid(demo_path):
     with pytest.raises(snakesim.InputError) as info:
         snakesim.sweep(demo_path, grid={"gait.alpha": "0.3:0.1"})

@@ -415,7 +415,11 @@ std::vector<std::string> resultsColumns(const std::vector<GridAxis>& grid) {
   return studyColumns("case", keys);
 }
 
-SweepResult runSweep(const std::string& scenario_file, const SweepOptions& options) {
+namespace {
+
+// runSweep and runSweepText: the scenario from its file (text null: read and
+// checked as loadScenario does) or from the given text.
+SweepResult sweepOf(const std::string& scenario_file, const std::string* given_text, const SweepOptions& options) {
   // the grid: at least one axis, each key once and not also in --set
   if (options.grid.empty()) throw InputError("--grid", 0, "", "a sweep needs at least one --grid key=values");
   std::set<std::string> keys;
@@ -435,8 +439,9 @@ SweepResult runSweep(const std::string& scenario_file, const SweepOptions& optio
     ovs.insert(ovs.end(), values.begin(), values.end());
     return ovs;
   };
-  loadScenario(scenario_file, overridesOf(sweep.case_values.front()));
-  const std::string text = readFileText(scenario_file);
+  if (!given_text) loadScenario(scenario_file, overridesOf(sweep.case_values.front()));
+  const std::string text = given_text ? *given_text : readFileText(scenario_file);
+  if (given_text) parseScenario(text, scenario_file, overridesOf(sweep.case_values.front()));
   for (size_t k = 0; k < options.grid.size(); ++k)
     for (size_t v = 1; v < options.grid[k].values.size(); ++v) {
       std::vector<Override> values = sweep.case_values.front();
@@ -526,6 +531,16 @@ SweepResult runSweep(const std::string& scenario_file, const SweepOptions& optio
     throw StudyInterrupted(studyInterruptSignal(), run.completed + run.failed, static_cast<int>(sweep.cases.size()),
                            (dir / "results.csv").string());
   return sweep;
+}
+
+}  // namespace
+
+SweepResult runSweep(const std::string& scenario_file, const SweepOptions& options) {
+  return sweepOf(scenario_file, nullptr, options);
+}
+
+SweepResult runSweepText(const std::string& yaml_text, const std::string& file, const SweepOptions& options) {
+  return sweepOf(file, &yaml_text, options);
 }
 
 }  // namespace snakesim

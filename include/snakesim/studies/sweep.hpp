@@ -149,6 +149,9 @@ struct SweepResult {
 /// writes the files when out_dir is set. Throws StudyInterrupted (studies/interrupt.hpp)
 /// after writing the finished cases when SIGINT/SIGTERM stopped it.
 SweepResult runSweep(const std::string& scenario_file, const SweepOptions& options);
+/// The same for a scenario given as YAML text (the Python binding's Scenario
+/// objects): `file` names it in messages and in sweep.json / the identity.
+SweepResult runSweepText(const std::string& yaml_text, const std::string& file, const SweepOptions& options);
 
 /// The most cases a sweep takes (the grid is refused beyond it).
 inline constexpr size_t kMaxCases = 1000000;

@@ -699,7 +699,10 @@ PYBIND11_MODULE(_snakesim, m) {
         double taken = 0.0;
         auto advance = [&] {
           std::lock_guard<std::mutex> lock(s.integrator_mutex);
-          for (int i = 0; i < steps; ++i) taken += s.integrator->step(*s.system, d, dt);
+          for (int i = 0; i < steps; ++i) {
+            taken += s.integrator->step(*s.system, d, dt);
+            s.system->acceptStep(d);  // event updates (data.memory), as simulate() does
+          }
         };
         if (steps > 1) {
           py::gil_scoped_release release;

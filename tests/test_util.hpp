@@ -62,6 +62,7 @@ inline long integrateTo(const OdeSystem& system, Data& data, Integrator& integra
   const double eps = 1e-12 * std::max(1.0, std::abs(t_end));
   while (data.time < t_end - eps) {
     integrator.step(system, data, t_end - data.time);
+    system.acceptStep(data);
     ++steps;
   }
   return steps;

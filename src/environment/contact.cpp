@@ -209,9 +209,8 @@ const double* TerrainContact::memoryOf(const Model& model, const Data& data) con
 
 void TerrainContact::apply(const Model& model, Data& data, int /*act_offset*/) const {
   ContactSet cs;
-  // face = entry: the faces entered, read and updated in place
-  double* mem = memoryOf(model, data) ? data.memory.data() + memoryOffset() : nullptr;
-  findContacts(model, data, terrain_, params_, cs, mem, mem);
+  // face = entry: the faces entered by the last accepted step, read only (updateMemory writes them)
+  findContacts(model, data, terrain_, params_, cs, memoryOf(model, data));
   for (int j = 0; j < cs.n; ++j) {
     const ContactPoint& c = cs.c[j];
     const int b = model.link_body[c.link];
@@ -225,6 +224,14 @@ void TerrainContact::apply(const Model& model, Data& data, int /*act_offset*/) c
     const Vec2 n_L = data.X_world[b].rotateInverse(c.f_n * c.normal_W);
     data.f_ext[b] += wrenchAtOrigin(c.p_L, n_L) + wrenchAtOrigin(c.p_t_L, F_L - n_L);
   }
+}
+
+void TerrainContact::updateMemory(const Model& model, Data& data) const {
+  if (!memoryOf(model, data)) return;
+  double* mem = data.memory.data() + memoryOffset();
+  ContactSet cs;
+  // the faces entered at the accepted state, and its positions, for the next step
+  findContacts(model, data, terrain_, params_, cs, mem, mem);
 }
 
 void TerrainContact::outputColumns(const Model& /*model*/, std::vector<std::string>& names) const {

@@ -81,6 +81,7 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
     else if (out_dt > 0.0 && std::abs(data.time - (t0 + k_out * out_dt)) <= eps) data.time = t0 + k_out * out_dt;
     bad = system.firstBadQuantity(data);
     if (!bad.empty()) break;
+    system.acceptStep(data);  // event updates (data.memory) at the accepted state
     t_good = data.time;
     q_good = data.q;
     v_good = data.v;

@@ -107,6 +107,13 @@ void System::setInitialState(Data& data, double t, const Vec3& base_pose, bool j
   }
 }
 
+void System::acceptStep(Data& data) const {
+  const Model& m = model_;
+  if (m.nmemory == 0) return;
+  forwardKinematics(m, data);
+  for (const auto& e : elements_) e->updateMemory(m, data);
+}
+
 std::vector<std::string> System::trajectoryColumns() const {
   std::vector<std::string> c = standardTrajectoryColumns(model_.njoint());
   // columns the force elements report (contact, springs, fluid, ...)

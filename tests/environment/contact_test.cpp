@@ -10,6 +10,8 @@
 
 #include "snakesim/dynamics/kinematics.hpp"
 #include "snakesim/environment/contact.hpp"
+#include "snakesim/scenario/scenario.hpp"
+#include "snakesim/sim/run_scenario.hpp"
 #include "snakesim/sim/simulate.hpp"
 
 namespace snakesim {
@@ -239,8 +241,9 @@ TEST(Contact, EntryFaceKeepsTheFaceThePointEnteredThrough) {
   EXPECT_NEAR(fresh.c[0].normal_W.y(), 1.0, kTol);
 }
 
-// The same through the element's data.memory inside a System step by step:
-// TerrainContact keeps the face in Data (two Data, two histories).
+// The same through the element's data.memory, an accepted step at a time:
+// TerrainContact keeps the face in Data (two Data, two histories), written
+// by updateMemory only; apply() reads it.
 TEST(Contact, EntryFaceMemoryLivesInData) {
   const Model m = chain(1, 0.07);
   ContactParams p = params(ContactParams::Mode::kPoints2N1, 0.0);
@@ -255,8 +258,14 @@ TEST(Contact, EntryFaceMemoryLivesInData) {
   auto step = [&](Data& d, double x, double y) {
     poseLink(m, d, Vec2(x - 0.07, y), 0.0);
     for (auto& f : d.f_ext) f.setZero();
+    const Eigen::VectorXd before = d.memory;
     tc.apply(m, d, 0);
-    return d.f_ext[m.link_body[0]];
+    // a stage evaluation writes nothing (NaN-aware: unknown faces stay NaN)
+    EXPECT_TRUE(d.memory.array().isNaN().cwiseEqual(before.array().isNaN()).all() &&
+                (d.memory.array() == before.array() || before.array().isNaN()).all());
+    const Vec3 w = d.f_ext[m.link_body[0]];
+    tc.updateMemory(m, d);  // the pose accepted
+    return w;
   };
   step(from_top, kStairX0 + 0.003, kStairH + 0.001);
   step(from_side, kStairX0 - 0.001, kStairH - 0.004);
@@ -268,6 +277,52 @@ TEST(Contact, EntryFaceMemoryLivesInData) {
   EXPECT_NEAR(w_top[2], 350.0 * 0.004, kTol) << "k delta along +y, delta = 4 mm";
   EXPECT_NEAR(w_side[1], -350.0 * 0.002, kTol) << "k delta along -x, delta = 2 mm";
   EXPECT_NEAR(w_side[2], 0.0, kTol);
+}
+
+// A run remembers the entry faces of its accepted steps only: simulate()
+// updates the memory after each step (the remembered position of every link
+// centre is its centre at the final state), and a right-hand-side evaluation
+// (an RK4 stage, a Newton iterate or a rejected step of the stiff solvers)
+// at another state leaves it as it was.
+TEST(Contact, EntryFaceMemoryChangesOnlyAtAcceptedSteps) {
+  const Scenario sc = loadScenario(std::string(SNAKESIM_SOURCE_DIR) + "/experiments/paper000_stair.yaml",
+                                   {Override{"environment.terrain.contact.face", "entry", "test"},
+                                    Override{"integrator.method", "rk4", "test"},
+                                    Override{"run.duration", "0.05", "test"}});
+  const auto system = buildSystem(sc);
+  Data data = initialData(sc, *system);
+  const RunResult r = runScenario(sc, *system, data);
+  ASSERT_TRUE(r.completed) << r.failure;
+  const Model& m = system->model();
+  const int np = 2;  // flat ground and the stair
+  constexpr int kPerSlot = 3, kSlotsPerLink = 3;
+  ASSERT_EQ(data.memory.size(), kPerSlot * kSlotsPerLink * m.nlink * np);
+  Data at = data;
+  forwardKinematics(m, at);
+  int touching = 0;
+  for (int i = 0; i < m.nlink; ++i) {
+    const Transform2& X = at.X_world[m.link_body[i]];
+    const Vec2 mid = 0.5 * (X.r + X.transformPoint(Vec2(m.link_length[i], 0.0)));
+    for (int k = 0; k < np; ++k) {
+      const double* slot = data.memory.data() + kPerSlot * ((i * kSlotsPerLink + 1) * np + k);  // the centre
+      EXPECT_EQ(slot[1], mid.x()) << "link " << i << " polygon " << k;
+      EXPECT_EQ(slot[2], mid.y()) << "link " << i << " polygon " << k;
+      touching += std::isfinite(slot[0]);
+    }
+  }
+  EXPECT_GT(touching, 0) << "no centre in contact: the test would not see faces";
+  // a stage at another state: the body 5 mm lower and 1 cm ahead
+  Data stage = data;
+  stage.q[0] += 0.01;
+  stage.q[1] -= 0.005;
+  system->forward(stage);
+  const auto same = [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return ((a.array() == b.array()) || (a.array().isNaN() && b.array().isNaN())).all();
+  };
+  EXPECT_TRUE(same(stage.memory, data.memory)) << "forward() wrote data.memory";
+  // the same state accepted: the memory moves with it
+  system->acceptStep(stage);
+  EXPECT_FALSE(same(stage.memory, data.memory)) << "acceptStep() did not update data.memory";
 }
 
 // Moment about the link's CoM of the contact wrench on a tilted link whose

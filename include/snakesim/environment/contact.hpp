@@ -40,8 +40,9 @@
 /// current one crosses (Terrain::entryEdge; the nearest edge when there is
 /// no previous position or no crossing), and kept while the point stays in
 /// contact and below that face's line; the memory lives in data.memory (3
-/// values per candidate slot), written by TerrainContact::apply at each
-/// right-hand-side evaluation (once per step with semi-implicit Euler).
+/// values per candidate slot: face, position at the last accepted step),
+/// written by TerrainContact::updateMemory after each accepted step; the
+/// stages of a step read it and write nothing.
 /// Exact mode's corner contacts keep the corner's radial normal.
 /// Friction (eq 30, from the contact point's tangential slip, as the paper's
 /// "velocity of the point p_k" says) acts at the contact point (default), or,
@@ -151,8 +152,11 @@ class TerrainContact final : public ForceElement {
   /// Face = entry: contactMemorySize values of data.memory (faces entered).
   int numMemory(const Model& model) const override;
   void initialMemory(const Model& model, double* memory) const override;
-  /// Adds the contact wrenches; face = entry also updates its data.memory.
+  /// Adds the contact wrenches (face = entry: from the faces its data.memory
+  /// holds, never writing them).
   void apply(const Model& model, Data& data, int act_offset) const override;
+  /// Face = entry: the faces entered and the positions, at the accepted state.
+  void updateMemory(const Model& model, Data& data) const override;
   /// contact_count, contact_fn_total_N, contact_fx_total_N, contact_fy_total_N,
   /// then per slot k: contact_<k>_x_m, contact_<k>_y_m, contact_<k>_fx_N,
   /// contact_<k>_fy_N (zeros for unused slots).

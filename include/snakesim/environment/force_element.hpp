@@ -32,10 +32,17 @@ class ForceElement {
   /// Number of states this element keeps in data.act.
   virtual int numStates(const Model& /*model*/) const { return 0; }
   /// Number of event-updated states it keeps in data.memory (from
-  /// memoryOffset()); apply() may rewrite them, the integrators never touch them.
+  /// memoryOffset()): updateMemory() rewrites them after each accepted step,
+  /// apply() only reads them, the integrators never touch them.
   virtual int numMemory(const Model& /*model*/) const { return 0; }
   /// Their values at the start of a run (numMemory() entries).
   virtual void initialMemory(const Model& /*model*/, double* /*memory*/) const {}
+  /// After each accepted step, at the accepted state (forwardKinematics
+  /// evaluated there): rewrites its data.memory entries (Drake's discrete
+  /// update at a step boundary). Stage evaluations of a step all read the
+  /// memory of the step's start, so a rejected step or a stage leaves no trace.
+  /// Allocates nothing.
+  virtual void updateMemory(const Model& /*model*/, Data& /*data*/) const {}
   /// Where its data.memory entries start; set once by the System that owns it.
   void setMemoryOffset(int offset) { memory_offset_ = offset; }
   int memoryOffset() const { return memory_offset_; }

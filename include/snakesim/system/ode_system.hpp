@@ -42,6 +42,11 @@ class OdeSystem {
   /// Right-hand side at data.time, q, v, act: writes data.qacc, data.act_dot
   /// and the stage outputs. Allocates nothing.
   virtual void forward(Data& data) const = 0;
+  /// Event updates after an accepted step, at data's (sound) state: the
+  /// force elements' data.memory (ForceElement::updateMemory). simulate()
+  /// calls it after every step; a caller that steps by hand should too.
+  /// May overwrite the stage outputs (kinematics). Allocates nothing.
+  virtual void acceptStep(Data& /*data*/) const {}
 
   // ---- what simulate() records --------------------------------------------
   /// Columns of one trajectory row (docs/output_formats.md).

@@ -58,6 +58,9 @@ class System final : public OdeSystem {
   int na() const override { return model_.na; }
   Data makeData() const override;
   void forward(Data& data) const override;
+  /// With force-element memory (paper 000's entry faces): kinematics at the
+  /// accepted state, then each element's updateMemory. Otherwise nothing.
+  void acceptStep(Data& data) const override;
   std::vector<std::string> trajectoryColumns() const override;
   void appendRow(const Data& data, const Vec2& forward, std::vector<double>& out) const override;
   std::string firstBadQuantity(const Data& data) const override;

@@ -75,6 +75,11 @@ else()
   target_link_libraries(snakesim_lib PUBLIC NLopt::nlopt_cxx)
 endif()
 target_compile_options(snakesim_lib PRIVATE -Wall -Wextra -Wpedantic)
+if(SNAKESIM_SANITIZE)
+  # a sanitized libsnakesim.a needs the sanitizer runtimes in whatever links it (the installed package too)
+  target_link_options(snakesim_lib INTERFACE -fsanitize=${SNAKESIM_SANITIZE})
+  set(SNAKESIM_PC_SANITIZE " -fsanitize=${SNAKESIM_SANITIZE}")
+endif()
 # SNAKESIM_SOURCE_DIR (the experiments/ of this checkout) is for the tests of this build tree only
 target_compile_definitions(snakesim_lib PUBLIC $<BUILD_INTERFACE:SNAKESIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}">
                                         PRIVATE SNAKESIM_VERSION="${PROJECT_VERSION}")

@@ -45,9 +45,21 @@ install(FILES ${SNAKESIM_PY_SOURCES} DESTINATION ${SNAKESIM_PYTHON_INSTALL_DIR}/
 
 if(SNAKESIM_BUILD_TESTS)
   # pytest (Debian python3-pytest) on the build tree's package
+  # Under the sanitizers the interpreter is not instrumented: the ASan runtime
+  # must be loaded first (LD_PRELOAD), and CPython's own allocations that live
+  # to exit are not leaks of the module (detect_leaks=0; the C++ tests check
+  # leaks). SNAKESIM_SANITIZED tells the tests that measure RSS to skip.
+  set(SNAKESIM_PY_SANITIZER_ENV "")
+  if(SNAKESIM_SANITIZE MATCHES "address")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE SNAKESIM_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(SNAKESIM_PY_SANITIZER_ENV LD_PRELOAD=${SNAKESIM_LIBASAN}
+        ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 SNAKESIM_SANITIZED=1)
+  endif()
   add_test(NAME python_pytest
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}
             SNAKESIM_BINARY=$<TARGET_FILE:snakesim> SNAKESIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+            ${SNAKESIM_PY_SANITIZER_ENV}
             ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python_pytest PROPERTIES TIMEOUT 900)

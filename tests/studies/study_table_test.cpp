@@ -265,8 +265,15 @@ TEST(StudyMpi, TwoRanksWriteTheSingleProcessTableAndResume) {
   std::ofstream(dir / "case.yaml") << kCase;
   ASSERT_EQ(run(dir, sweepArgs("single", "1")), 0) << slurp(dir / "child.err");
   const std::string reference = slurp(dir / "single" / "results.csv");
-  const std::string mpirun = "cd '" + dir.string() + "' && mpirun -np 2 --oversubscribe --allow-run-as-root '" +
-                             std::string(SNAKESIM_BINARY) + "' ";
+#if defined(__SANITIZE_ADDRESS__)
+  // Open MPI's plugins have no frame pointers: full unwinding puts its
+  // libraries on the stacks of its leaks, which scripts/lsan_suppressions.txt names
+  const std::string unwind = "ASAN_OPTIONS=\"$ASAN_OPTIONS:fast_unwind_on_malloc=0\" ";
+#else
+  const std::string unwind;
+#endif
+  const std::string mpirun = "cd '" + dir.string() + "' && " + unwind +
+                             "mpirun -np 2 --oversubscribe --allow-run-as-root '" + std::string(SNAKESIM_BINARY) + "' ";
   const std::string sweep = "sweep case.yaml --grid gait.alpha=0.3:0.6:0.1 --grid 'gait.K_n=[1, 2]' --jobs 1 --out ";
   ASSERT_EQ(std::system((mpirun + sweep + "ranks > mpi.out 2> mpi.err").c_str()), 0) << slurp(dir / "mpi.err");
   EXPECT_EQ(slurp(dir / "ranks" / "results.csv"), reference);

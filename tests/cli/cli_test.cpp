@@ -19,21 +19,15 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace clitest = snakesim::clitest;
 
 constexpr int kExitOk = 0;
 constexpr int kExitError = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitIncomplete = 3;
 
-using clitest::CliResult;
-using clitest::countLines;
-using clitest::quote;
-using clitest::runCli;
-using clitest::slurp;
-using clitest::writeFile;
+using namespace snakesim::clitest;  // runCli, slurp, quote, ... (cli_util.hpp)
 
-fs::path scratch() { return clitest::scratch("cli_test"); }
+fs::path scratch() { return snakesim::clitest::scratch("cli_test"); }
 
 // 3 links, 0.1 s: a run of a few milliseconds.
 const char* kShort = R"(name: short_run

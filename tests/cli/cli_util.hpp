@@ -17,20 +17,18 @@
 
 namespace snakesim::clitest {
 
-namespace fs = std::filesystem;
-
 /// A fresh folder SNAKESIM_TEST_TMP/suite/TestSuite.TestName, so ctest may
 /// run the tests in parallel.
-inline fs::path scratch(const std::string& suite) {
+inline std::filesystem::path scratch(const std::string& suite) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(SNAKESIM_TEST_TMP) / suite / fmt::format("{}.{}", info->test_suite_name(), info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const std::filesystem::path dir = std::filesystem::path(SNAKESIM_TEST_TMP) / suite / fmt::format("{}.{}", info->test_suite_name(), info->name());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
   return dir;
 }
 
 /// The whole file (empty when it does not exist).
-inline std::string slurp(const fs::path& p) {
+inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
@@ -44,7 +42,7 @@ inline std::string quote(const std::string& s) {
   return q + "'";
 }
 
-inline void writeFile(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+inline void writeFile(const std::filesystem::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
 inline size_t countLines(const std::string& s) {
   size_t n = 0;
@@ -61,8 +59,8 @@ struct CliResult {
 /// Runs the binary in `cwd` with `args` (already quoted as needed) and stdin
 /// from /dev/null. Its stdout and stderr go through two files in `cwd` that
 /// are removed again, so the folder holds only what the program wrote.
-inline CliResult runCli(const fs::path& cwd, const std::string& args) {
-  const fs::path out = cwd / "stdout.txt", err = cwd / "stderr.txt";
+inline CliResult runCli(const std::filesystem::path& cwd, const std::string& args) {
+  const std::filesystem::path out = cwd / "stdout.txt", err = cwd / "stderr.txt";
   const std::string cmd = fmt::format("cd {} && {} {} > {} 2> {} < /dev/null", quote(cwd.string()),
                                       quote(SNAKESIM_BINARY), args, quote(out.string()), quote(err.string()));
   const auto t0 = std::chrono::steady_clock::now();
@@ -72,8 +70,8 @@ inline CliResult runCli(const fs::path& cwd, const std::string& args) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
   return r;
 }
 

@@ -21,7 +21,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace clitest = snakesim::clitest;
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
@@ -29,11 +28,9 @@ constexpr int kExitBadInput = 2;
 constexpr double kCoefTol = 1e-6;
 constexpr double kGravity = 9.81;
 
-using clitest::CliResult;
-using clitest::runCli;
-using clitest::slurp;
+using namespace snakesim::clitest;  // runCli, slurp, quote, ... (cli_util.hpp)
 
-fs::path scratch() { return clitest::scratch("fit_muscle_cli_test"); }
+fs::path scratch() { return snakesim::clitest::scratch("fit_muscle_cli_test"); }
 
 // Isotonic rows (hung weights 0-500 g, 20-200 kPa, paper 003 sec. 5) from
 // coefficients that differ from the paper's, in a shuffled column order.

@@ -20,12 +20,10 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace clitest = snakesim::clitest;
 
 constexpr int kExitBadInput = 2;
 
-using clitest::quote;
-using clitest::slurp;
+using namespace snakesim::clitest;  // runCli, slurp, quote, ... (cli_util.hpp)
 
 struct Case {
   const char* label;

@@ -25,7 +25,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace clitest = snakesim::clitest;
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
@@ -38,14 +37,9 @@ constexpr size_t kShortMessageMax = 200;
 // (measured 187 MB for 10 steps; the dense mass matrix alone was 80 GB).
 constexpr long kMaxLinksPeakKb = 1024 * 1024;
 
-using clitest::CliResult;
-using clitest::countLines;
-using clitest::quote;
-using clitest::runCli;
-using clitest::slurp;
-using clitest::writeFile;
+using namespace snakesim::clitest;  // runCli, slurp, quote, ... (cli_util.hpp)
 
-fs::path scratch() { return clitest::scratch("preflight_test"); }
+fs::path scratch() { return snakesim::clitest::scratch("preflight_test"); }
 
 // Every entry directly in `dir` (the scenario and whatever a run left).
 std::vector<std::string> entries(const fs::path& dir) {

@@ -76,8 +76,13 @@ else()
 endif()
 target_compile_options(snakesim_lib PRIVATE -Wall -Wextra -Wpedantic)
 if(SNAKESIM_SANITIZE)
-  # a sanitized libsnakesim.a needs the sanitizer runtimes in whatever links it (the installed package too)
-  target_link_options(snakesim_lib INTERFACE -fsanitize=${SNAKESIM_SANITIZE})
+  # a sanitized libsnakesim.a needs the sanitizer runtimes in whatever links
+  # it (the installed package too), and its users compiled the same way:
+  # Eigen picks its allocator by __SANITIZE_ADDRESS__ (Memory.h), so a Data
+  # made inside the library and freed by inline code of an unsanitized user
+  # is a bad free. (In this tree every target has them already.)
+  target_compile_options(snakesim_lib INTERFACE $<INSTALL_INTERFACE:-fsanitize=${SNAKESIM_SANITIZE}>)
+  target_link_options(snakesim_lib INTERFACE $<INSTALL_INTERFACE:-fsanitize=${SNAKESIM_SANITIZE}>)
   set(SNAKESIM_PC_SANITIZE " -fsanitize=${SNAKESIM_SANITIZE}")
 endif()
 # SNAKESIM_SOURCE_DIR (the experiments/ of this checkout) is for the tests of this build tree only

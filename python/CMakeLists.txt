@@ -46,14 +46,18 @@ install(FILES ${SNAKESIM_PY_SOURCES} DESTINATION ${SNAKESIM_PYTHON_INSTALL_DIR}/
 if(SNAKESIM_BUILD_TESTS)
   # pytest (Debian python3-pytest) on the build tree's package
   # Under the sanitizers the interpreter is not instrumented: the ASan runtime
-  # must be loaded first (LD_PRELOAD), and CPython's own allocations that live
+  # must be loaded first (LD_PRELOAD), with libstdc++ right after it (else its
+  # __cxa_throw interceptor finds no real function when the module throws and
+  # ASan aborts on a CHECK), and CPython's own allocations that live
   # to exit are not leaks of the module (detect_leaks=0; the C++ tests check
   # leaks). SNAKESIM_SANITIZED tells the tests that measure RSS to skip.
   set(SNAKESIM_PY_SANITIZER_ENV "")
   if(SNAKESIM_SANITIZE MATCHES "address")
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                     OUTPUT_VARIABLE SNAKESIM_LIBASAN OUTPUT_STRIP_TRAILING_WHITESPACE)
-    set(SNAKESIM_PY_SANITIZER_ENV LD_PRELOAD=${SNAKESIM_LIBASAN}
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE SNAKESIM_LIBSTDCXX OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(SNAKESIM_PY_SANITIZER_ENV "LD_PRELOAD=${SNAKESIM_LIBASAN} ${SNAKESIM_LIBSTDCXX}"
         ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 SNAKESIM_SANITIZED=1)
   endif()
   add_test(NAME python_pytest

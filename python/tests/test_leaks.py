@@ -1,5 +1,6 @@
 """No reference leaks: 1000 short runs keep the process's memory flat."""
 import gc
+import os
 import tracemalloc
 
 import snakesim
@@ -43,4 +44,8 @@ def test_thousand_runs_do_not_leak():
     rss1 = rss_bytes()
     tracemalloc.stop()
     assert py1 - py0 < MAX_PY_GROWTH_BYTES, f"Python objects grew by {py1 - py0} B over {RUNS} runs"
+    if os.environ.get("SNAKESIM_SANITIZED"):
+        # AddressSanitizer's quarantine keeps freed memory resident: RSS says nothing there
+        # (scripts/sanitize.sh checks the C++ side for leaks instead)
+        return
     assert rss1 - rss0 < MAX_RSS_GROWTH_BYTES, f"RSS grew by {rss1 - rss0} B over {RUNS} runs"

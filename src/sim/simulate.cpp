@@ -32,8 +32,9 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
   auto integrator = makeIntegrator(integrator_params, system);
   const double t0 = data.time;
   const double t_end = t0 + options.duration;
-  // outputs at the initial state
+  // outputs at the initial state, which is the first accepted one (event memory)
   system.forward(data);
+  if (system.firstBadQuantity(data).empty()) system.acceptStep(data);
   MetricsAccumulator metrics(system.sample(data), data.time,
                              options.forward ? *options.forward : system.initialForward(data), system.gaitPeriod());
   result.trajectory.columns = system.trajectoryColumns();

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scenario_util.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/sim/run_scenario.hpp"
 
@@ -56,12 +57,7 @@ output: {rate: 100}
 const std::string kLimit = ", joint_limit: [-0.3, 0.8], joint_limit_stiffness: 10, joint_limit_damping: 0.05";
 
 RunResult run(const std::string& yaml, const std::vector<Override>& ov = {}) {
-  const Scenario sc = parseScenario(yaml, "jl.yaml", ov);
-  const auto sys = buildSystem(sc);
-  Data d = initialData(sc, *sys);
-  RunResult r = runScenario(sc, *sys, d);
-  EXPECT_TRUE(r.completed) << r.failure;
-  return r;
+  return testutil::runYaml(yaml, "jl.yaml", ov);
 }
 
 double colMax(const Table& T, const std::string& c, double from = -1.0) {

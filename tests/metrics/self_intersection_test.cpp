@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "scenario_util.hpp"
 #include "snakesim/metrics/self_intersection.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/sim/run_scenario.hpp"
@@ -81,12 +82,7 @@ std::string experiment(const std::string& name) {
 }
 
 RunResult run(const std::string& yaml, const std::vector<Override>& ov) {
-  const Scenario sc = parseScenario(yaml, "si.yaml", ov);
-  const auto sys = buildSystem(sc);
-  Data d = initialData(sc, *sys);
-  RunResult r = runScenario(sc, *sys, d);
-  EXPECT_TRUE(r.completed) << r.failure;
-  return r;
+  return testutil::runYaml(yaml, "si.yaml", ov);
 }
 
 TEST(SelfIntersection, CurledBodyIsFlaggedTheDemoIsNot) {

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace snakesim {
 
 std::string integratorName(IntegratorParams::Type type) {
@@ -18,6 +20,43 @@ std::string integratorName(IntegratorParams::Type type) {
     case IntegratorParams::Type::kBdf: return "bdf";
   }
   return "unknown";
+}
+
+bool isFixedStep(IntegratorParams::Type type) {
+  return type == IntegratorParams::Type::kRK4 || type == IntegratorParams::Type::kSemiImplicitEuler;
+}
+
+std::optional<StepGridProblem> fixedStepGridProblem(const IntegratorParams& p, double duration, double output_rate) {
+  if (!isFixedStep(p.type) || !(p.dt > 0.0)) return std::nullopt;
+  // a span is a whole number of steps within round-off of the ratio
+  auto steps = [&](double span) { return span / p.dt; };
+  auto whole = [](double r) { return r >= 1.0 - 1e-9 && std::abs(r - std::round(r)) <= 1e-9 * std::max(1.0, r); };
+  const std::string method = integratorName(p.type);
+  if (output_rate > 0.0) {
+    const double interval = 1.0 / output_rate;
+    const double r = steps(interval);
+    if (r < 1.0 - 1e-9)
+      return StepGridProblem{"output.rate",
+                             fmt::format("{} step integrator.dt = {} s is longer than the output interval 1/output.rate "
+                                         "= {} s: a fixed-step method would cut its steps to {} s to write each row. "
+                                         "Set output.rate to at most {} Hz (a whole number of steps per row) or a "
+                                         "smaller integrator.dt",
+                                         method, p.dt, interval, interval, 1.0 / p.dt)};
+    if (!whole(r))
+      return StepGridProblem{"output.rate",
+                             fmt::format("the output interval 1/output.rate = {} s is {:.6g} steps of integrator.dt "
+                                         "= {} s, not a whole number: a fixed-step ({}) run would take shorter steps "
+                                         "to land on each row. Choose dt and output.rate so that 1/(rate dt) is a "
+                                         "whole number",
+                                         interval, r, p.dt, method)};
+  }
+  if (!whole(steps(duration)))
+    return StepGridProblem{"run.duration",
+                           fmt::format("run.duration = {} s is {:.6g} steps of integrator.dt = {} s, not a whole "
+                                       "number: a fixed-step ({}) run would end on a shorter step. Choose a duration "
+                                       "that is a whole number of steps",
+                                       duration, steps(duration), p.dt, method)};
+  return std::nullopt;
 }
 
 void describe(Archive& a, IntegratorParams& p) {

@@ -272,6 +272,8 @@ ojson summaryJson(const Scenario& scenario, const System& system, const RunResul
   ojson integ = {{"method", integratorName(scenario.integrator.type)},
                  {"dt_s", scenario.integrator.dt},
                  {"steps", result.steps},
+                 {"step_min_s", result.step_min_s},
+                 {"step_max_s", result.step_max_s},
                  {"evaluations", result.evaluations},
                  {"rejected", result.rejected}};
   if (scenario.integrator.type == IntegratorParams::Type::kDormandPrince) {

@@ -782,6 +782,9 @@ void validate(const Scenario& sc) {
     src.fail("integrator.dt_min", fmt::format("must not exceed integrator.dt ({} s), got {} s", ip.dt, ip.dt_min));
   if (ip.dt > sc.run.duration)
     src.fail("integrator.dt", fmt::format("step {} s is longer than run.duration ({} s)", ip.dt, sc.run.duration));
+  // a fixed step tiles the output interval and the duration (integrators/integrator.hpp)
+  if (const auto problem = fixedStepGridProblem(ip, sc.run.duration, sc.run.output_rate))
+    mismatch(problem->key, "integrator.dt", problem->what);
   // what the reduced swimming model can run (paper 001 eqs 14-21)
   if (sc.water.control_oriented) {
     for (const auto& [key, v] : {std::pair{"robot.link_length", &sc.robot.length}, std::pair{"robot.link_mass", &sc.robot.mass}})

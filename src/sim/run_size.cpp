@@ -11,10 +11,6 @@ namespace snakesim {
 
 namespace {
 
-bool isFixedStep(const IntegratorParams& p) {
-  return p.type == IntegratorParams::Type::kRK4 || p.type == IntegratorParams::Type::kSemiImplicitEuler;
-}
-
 // "1.5 GB" for people.
 std::string bytesText(double b) {
   const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB", "EB"};
@@ -32,7 +28,7 @@ std::string bytesText(double b) {
 std::string culprit(const RunOptions& o, const IntegratorParams& p, bool rows) {
   const RunOptions d_run;
   const IntegratorParams d_int;
-  const bool by_rate = rows ? o.output_rate > 0.0 : isFixedStep(p) && o.output_rate > 1.0 / p.dt;
+  const bool by_rate = rows ? o.output_rate > 0.0 : isFixedStep(p.type) && o.output_rate > 1.0 / p.dt;
   const double rate_ratio = by_rate ? o.output_rate / d_run.output_rate : d_int.dt / p.dt;
   if (o.duration / d_run.duration >= rate_ratio) return "run.duration";
   return by_rate ? "output.rate" : "integrator.dt";
@@ -43,7 +39,7 @@ std::string culprit(const RunOptions& o, const IntegratorParams& p, bool rows) {
 RunSize estimateRunSize(const RunOptions& o, const IntegratorParams& p, std::size_t columns) {
   RunSize s;
   const double step_rate = 1.0 / p.dt;
-  s.steps = o.duration * (isFixedStep(p) ? std::max(step_rate, o.output_rate) : step_rate);
+  s.steps = o.duration * (isFixedStep(p.type) ? std::max(step_rate, o.output_rate) : step_rate);
   s.rows = (o.output_rate > 0.0 ? o.duration * o.output_rate : s.steps) + 2.0;
   s.bytes = s.rows * static_cast<double>(columns) * kTrajectoryBytesPerValue;
   return s;

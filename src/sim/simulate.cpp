@@ -29,6 +29,9 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
                    const RunOptions& options, const std::function<void(double)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
+  // a fixed step is honoured or refused, never cut to the output interval
+  if (const auto problem = fixedStepGridProblem(integrator_params, options.duration, options.output_rate))
+    throw std::invalid_argument(fmt::format("{}: {}", problem->key, problem->what));
   auto integrator = makeIntegrator(integrator_params, system);
   const double t0 = data.time;
   const double t_end = t0 + options.duration;
@@ -70,6 +73,7 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
     double limit = t_end - data.time;
     if (out_dt > 0.0) limit = std::min(limit, t0 + k_out * out_dt - data.time);
     if (limit <= eps) limit = std::min(t_end - data.time, out_dt > 0.0 ? out_dt : t_end - data.time);
+    const double t_step = data.time;
     try {
       integrator->step(system, data, limit);
     } catch (const std::exception& e) {
@@ -83,6 +87,10 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
     bad = system.firstBadQuantity(data);
     if (!bad.empty()) break;
     system.acceptStep(data);  // event updates (data.memory) at the accepted state
+    // the steps actually taken (summary.json: integrator.step_min_s, step_max_s)
+    const double h = data.time - t_step;
+    result.step_min_s = result.steps == 1 ? h : std::min(result.step_min_s, h);
+    result.step_max_s = std::max(result.step_max_s, h);
     t_good = data.time;
     q_good = data.q;
     v_good = data.v;

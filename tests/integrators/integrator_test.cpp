@@ -10,10 +10,12 @@
 //    computed with RK4 at a step 64 times finer (its error ~1e-15).
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "snakesim/integrators/integrator.hpp"
+#include "snakesim/sim/simulate.hpp"
 #include "snakesim/system/system.hpp"
 #include "test_util.hpp"
 
@@ -225,6 +227,57 @@ TEST(DormandPrince, MeetsToleranceOnTwoLinkChain) {
     worst = std::max(worst, std::abs(x[i] - ref[i]) / (kAtol + kRtol * std::abs(ref[i])));
   std::printf("dormand-prince 2-link: global error %.3g x tolerance\n", worst);
   EXPECT_LE(worst, kDpToleranceFactor);
+}
+
+// ---- a fixed step is honoured or refused (issue 18 item 2) --------------------------
+// Once dt 0.02, 0.1 and 0.5 s at output.rate 100 all ran 0.01 s steps and
+// reported their own dt. A fixed step must tile the output interval and the
+// duration: then every step is dt.
+
+TEST(FixedStepGrid, StepLongerThanTheOutputIntervalIsRefusedNamingBothKeys) {
+  const auto p = fixedStepGridProblem(params(IntegratorParams::Type::kRK4, 0.1), 1.0, 100.0);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->key, "output.rate");
+  EXPECT_NE(p->what.find("integrator.dt = 0.1 s"), std::string::npos) << p->what;
+  EXPECT_NE(p->what.find("1/output.rate = 0.01 s"), std::string::npos) << p->what;
+}
+
+TEST(FixedStepGrid, StepThatDoesNotTileTheIntervalOrTheDurationIsRefused) {
+  const auto ragged = fixedStepGridProblem(params(IntegratorParams::Type::kSemiImplicitEuler, 3e-4), 1.2, 100.0);
+  ASSERT_TRUE(ragged.has_value());
+  EXPECT_EQ(ragged->key, "output.rate");
+  EXPECT_NE(ragged->what.find("33.3333 steps"), std::string::npos) << ragged->what;
+  const auto tail = fixedStepGridProblem(params(IntegratorParams::Type::kRK4, 1e-4), 1.5e-4, 0.0);
+  ASSERT_TRUE(tail.has_value());
+  EXPECT_EQ(tail->key, "run.duration");
+}
+
+TEST(FixedStepGrid, WholeNumbersOfStepsAndAdaptiveMethodsAreAccepted) {
+  // 16 s at 1e-4 with rows at 100 Hz: the experiment files' setting (round-off in 0.01 / 1e-4)
+  EXPECT_FALSE(fixedStepGridProblem(params(IntegratorParams::Type::kRK4, 1e-4), 16.0, 100.0).has_value());
+  EXPECT_FALSE(fixedStepGridProblem(params(IntegratorParams::Type::kRK4, 0.01), 1.0, 100.0).has_value());
+  EXPECT_FALSE(fixedStepGridProblem(params(IntegratorParams::Type::kRK4, 1e-3), 0.7, 0.0).has_value());
+  // an adaptive method's dt is its first step: it lands on the rows by design
+  EXPECT_FALSE(fixedStepGridProblem(params(IntegratorParams::Type::kDormandPrince, 0.1), 1.0, 100.0).has_value());
+}
+
+TEST(FixedStepGrid, SimulateRefusesARaggedStepAndTakesEveryStepAtDt) {
+  const System sys = twoLinkSystem();
+  RunOptions ro;
+  ro.duration = 0.2;
+  ro.output_rate = 100.0;
+  Data data = sys.makeData();
+  twoLinkInitial(data);
+  EXPECT_THROW(simulate(sys, data, params(IntegratorParams::Type::kRK4, 0.02), ro), std::invalid_argument);
+  // dt 0.005 and 0.0025: 40 and 80 steps, each of dt (the old clamp made no difference above 0.01)
+  for (double dt : {0.005, 0.0025}) {
+    Data d = sys.makeData();
+    twoLinkInitial(d);
+    const RunResult r = simulate(sys, d, params(IntegratorParams::Type::kRK4, dt), ro);
+    EXPECT_EQ(r.steps, std::lround(ro.duration / dt));
+    EXPECT_NEAR(r.step_min_s, dt, 1e-12);
+    EXPECT_NEAR(r.step_max_s, dt, 1e-12);
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 /// Integrators behind one interface. The state is (q, v, act) in a Data; the
 /// right-hand side is OdeSystem::forward.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -23,6 +24,23 @@ struct IntegratorParams {
 };
 
 std::string integratorName(IntegratorParams::Type type);
+
+/// Whether the method takes steps of the one size dt (rk4, semi_implicit_euler).
+bool isFixedStep(IntegratorParams::Type type);
+
+/// Why a fixed-step method's dt cannot be honoured over a run of `duration`
+/// (s) with trajectory rows at `output_rate` (Hz; 0 = every step): the output
+/// interval 1/output_rate and the duration must each be a whole number of
+/// steps, else the run would take shorter steps to land on them (a step
+/// larger than the output interval would be cut to it). `key` is the one of
+/// output.rate or run.duration the rule is against; empty for adaptive
+/// methods and for a step that tiles both.
+struct StepGridProblem {
+  std::string key;   ///< "output.rate" or "run.duration"
+  std::string what;  ///< one sentence naming integrator.dt, the other key and why
+};
+std::optional<StepGridProblem> fixedStepGridProblem(const IntegratorParams& params, double duration,
+                                                    double output_rate);
 
 /// Scenario keys (the `integrator` map).
 void describe(Archive& a, IntegratorParams& p);

@@ -31,6 +31,8 @@ struct RunResult {
   Table trajectory;
   Metrics metrics;
   long steps = 0;
+  double step_min_s = 0.0;   ///< smallest accepted step (s; 0 before the first)
+  double step_max_s = 0.0;   ///< largest accepted step (s)
   long evaluations = 0;
   long rejected = 0;
   double wall_time_s = 0.0;

@@ -270,7 +270,22 @@ LINK_LENGTHS = (0.07, 0.14)
 # the ledger's stated limits for paper 004's torque wave (the paper gives none): 60 and 30 deg, symmetric,
 # the stop's default stiffness 100 N m/rad and damping 1 N m s/rad (0.8 N m holds a joint 0.008 rad past)
 TORQUE_WAVE_LIMITS_DEG = (60, 30)
-STAIR_END_M = 0.47 + 0.11  # paper000_stair.yaml: the stair's far edge
+# paper 000 sec. 4.2: the stair's front face 5 cm ahead of the head tip at t = 0, for each link length
+# (paper000_stair.yaml: 6 links, straight at initial.pose [0, 0, 0], so the head tip is at 6 L)
+P000_LINKS = 6
+P000_STAIR_AHEAD_M = 0.05
+
+
+def stairX0(L):
+    """The stair's front face x0 (m) for link length L: 5 cm ahead of the head tip."""
+    return round(P000_LINKS * L + P000_STAIR_AHEAD_M, 6)
+
+
+def stairSpread(L, offsets):
+    """The spread's stair positions: x0 +- the offsets (m)."""
+    return "[" + ",".join(f"{round(stairX0(L) + d, 6):g}" for d in offsets) + "]"
+
+
 # paper 000 contact readings (sec. 2.3): the face that measures the depth, where friction acts
 P000_CONTACT = {"nearest_point": [],
                 "entry_point": ["environment.terrain.contact.face=entry"],
@@ -283,9 +298,10 @@ P000_CONTACT_TEXT = {"nearest_point": "nearest face, friction at the contact poi
 # the k_c sweep's spread: 3 stair positions (paper: 5 cm ahead of the head, +-2 cm) x 3 starting phases
 # (0, 1/3, 2/3 of a cycle), on a coarse k_c grid that holds the paper's 0 and 10.1
 P000_SPREAD_GRIDS = ["controller.k_c=[0,2.5,5,7.5,10.1,12.5,15]",
-                     "environment.terrain.stair.x0=[0.45,0.47,0.49]",
                      "gait.phase=[0,2.0943951023931953,4.1887902047863905]"]
-P000_SPREAD_QUICK = ["controller.k_c=[0,10.1]", "environment.terrain.stair.x0=[0.45,0.49]", "gait.phase=[0,3.14159]"]
+P000_SPREAD_OFFSETS = (-0.02, 0.0, 0.02)
+P000_SPREAD_QUICK = ["controller.k_c=[0,10.1]", "gait.phase=[0,3.14159]"]
+P000_SPREAD_OFFSETS_QUICK = (-0.02, 0.02)
 P001_GRIDS = {"alpha": "gait.alpha=0.0872664626:1.0471975512:0.0872664626",
               "omega": "gait.omega=0.5235987756:3.6651914292:0.5235987756",
               "delta": "gait.delta=0.1745329252:1.5707963268:0.1745329252"}
@@ -331,20 +347,23 @@ def plan(r, quick):
     short = ["run.duration=6"] if quick else []
     for L in LINK_LENGTHS:
         ll = [f"robot.link_length={L}"]
+        # the stair 5 cm ahead of the head at this link length (paper 000 sec. 4.2)
+        ls = ll + [f"environment.terrain.stair.x0={stairX0(L):g}"]
         for mode, cs in P000_CONTACT.items():
             tag = "" if mode == "nearest_point" else "_" + mode
             r.run(f"p000_flat_{L}{tag}", "paper000_flat.yaml", ll + cs + short)
             r.run(f"p000_flat040_{L}{tag}", "paper000_flat_mu040.yaml", ll + cs + short)
-            r.run(f"p000_stair0_{L}{tag}", "paper000_stair.yaml", ll + cs + ["controller.k_c=0"] + short)
-            r.run(f"p000_stair10_{L}{tag}", "paper000_stair.yaml", ll + cs + ["controller.k_c=10.1"] + short)
+            r.run(f"p000_stair0_{L}{tag}", "paper000_stair.yaml", ls + cs + ["controller.k_c=0"] + short)
+            r.run(f"p000_stair10_{L}{tag}", "paper000_stair.yaml", ls + cs + ["controller.k_c=10.1"] + short)
         r.sweep(f"p000_kc_{L}", "paper000_stair.yaml", ["controller.k_c=0:15:1.5" if quick else "controller.k_c=0:15:0.1"],
-                ll + short)
-        r.sweep(f"p000_kcspread_{L}", "paper000_stair.yaml", P000_SPREAD_QUICK if quick else P000_SPREAD_GRIDS,
-                ll + short)
+                ls + short)
+        spread = (P000_SPREAD_QUICK if quick else P000_SPREAD_GRIDS) + [
+            "environment.terrain.stair.x0=" + stairSpread(L, P000_SPREAD_OFFSETS_QUICK if quick else P000_SPREAD_OFFSETS)]
+        r.sweep(f"p000_kcspread_{L}", "paper000_stair.yaml", spread, ll + short)
         # golden section on k_c for the best climbing speed (a run that does not climb has none: never the best)
         r.searchArgs(f"p000_search_{L}", "paper000_stair.yaml",
                  ["--key", "controller.k_c", "--bracket", "0,15", "--maximise", "climbing_speed_m_per_s",
-                  "--tol", "2" if quick else "0.2"], ll + short)
+                  "--tol", "2" if quick else "0.2"], ls + short)
     grids = P001_QUICK if quick else P001_GRIDS
     for m, (sc, sets) in P001_MODELS.items():
         shape = ["gait.pattern=[lateral_undulation,eel_like]"]
@@ -449,6 +468,7 @@ def p000ModeRows(r, L, mode):
         tq = 100 * (abs(n40) / abs(n82) - 1)
     out.append(row("000", "Fig. 6", "head spring torque peak change, mu 0.82 -> 0.40", "%", 16.3, tq, rd,
                    "000_friction_torque"))
+    rd += f"; stair front face at x0 = {stairX0(L):g} m, 5 cm ahead of the head"
     st = {k: r.summary(f"p000_{k}_{L}{tag}") for k in ("stair0", "stair10")}
     m = {k: (None if x is None or not x.get("completed", True) else x["metrics"]) for k, x in st.items()}
     climbed = None if m["stair10"] is None else m["stair10"]["climbed"]
@@ -472,7 +492,7 @@ def p000ModeRows(r, L, mode):
 def p000SpreadRows(r, L):
     """The k_c sweep over 3 stair positions x 3 starting phases: mean and spread (nearest face, contact point)."""
     out = []
-    rd = (f"link_length {L} m; {P000_CONTACT_TEXT['nearest_point']}; mean over stair x0 in {{0.45, 0.47, 0.49}} m "
+    rd = (f"link_length {L} m; {P000_CONTACT_TEXT['nearest_point']}; mean over stair x0 in {stairSpread(L, P000_SPREAD_OFFSETS)} m "
           "x starting phase in {0, 1/3, 2/3} cycle")
     rows_ = r.results(f"p000_kcspread_{L}")
     by = {}
@@ -519,7 +539,8 @@ def rows(r, test_bin):
     for L in LINK_LENGTHS:
         for mode in P000_CONTACT:
             out += p000ModeRows(r, L, mode)
-        rd = f"link_length {L} m; {P000_CONTACT_TEXT['nearest_point']}"
+        rd = (f"link_length {L} m; {P000_CONTACT_TEXT['nearest_point']}; stair front face at x0 = {stairX0(L):g} m, "
+              "5 cm ahead of the head")
         sw = r.results(f"p000_kc_{L}")
         climbers = None if sw is None else [x for x in sw if x.get("climbed") == "1"]
         best = None

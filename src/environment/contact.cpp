@@ -326,6 +326,10 @@ void describe(Archive& a, TerrainSpec& t) {
   a.polygons("polygons", t.polygons, {"m", "closed polygons [[x, y], ...] (the last vertex repeats the first)", ""});
   a.section("contact", [&](Archive& c) { describe(c, t.contact); },
             {"", "spring-damper contact with regularised Coulomb friction", "paper 000 eqs 29-30"});
+  a.number("max_initial_depth", t.max_initial_depth, Bound::kNonNegative,
+           {"m", "deepest the robot may start inside the terrain (along its links' centre lines, less the contact "
+                 "radius); a deeper start is refused",
+            ""});
   // the whole terrain must be valid polygons
   try {
     Terrain check(terrainPolygons(t));

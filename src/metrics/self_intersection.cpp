@@ -60,6 +60,24 @@ int SelfIntersectionCheck::crossingPairs(const std::vector<Vec2>& points) {
   return count;
 }
 
+std::pair<int, int> SelfIntersectionCheck::firstCrossingPair(const std::vector<Vec2>& points) {
+  std::pair<int, int> first{-1, -1};
+  if (crossingPairs(points) == 0) return first;
+  // the same sweep as crossingPairs (boxes_ sorted by it), keeping the smallest pair
+  const int n = static_cast<int>(boxes_.size());
+  for (int k = 0; k < n; ++k) {
+    const Box& p = boxes_[k];
+    for (int m = k + 1; m < n && boxes_[m].x_lo <= p.x_hi; ++m) {
+      const Box& q = boxes_[m];
+      if (std::abs(p.link - q.link) < 2 || q.y_lo > p.y_hi || p.y_lo > q.y_hi) continue;
+      if (!segmentsIntersect(points[p.link], points[p.link + 1], points[q.link], points[q.link + 1])) continue;
+      const std::pair<int, int> pair{std::min(p.link, q.link), std::max(p.link, q.link)};
+      if (first.first < 0 || pair < first) first = pair;
+    }
+  }
+  return first;
+}
+
 int SelfIntersectionCheck::crossingPairsBruteForce(const std::vector<Vec2>& points) {
   const int n = static_cast<int>(points.size()) - 1;
   int count = 0;

@@ -43,6 +43,7 @@ Data initialData(const Scenario& scenario, const System& system) {
   Data data = system.makeData();
   system.setInitialState(data, 0.0, scenario.initial.base_pose, scenario.initial.joints_on_reference,
                          scenario.initial.base_from_momentum);
+  checkInitialState(scenario, system, data);
   return data;
 }
 

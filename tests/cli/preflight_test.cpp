@@ -137,7 +137,9 @@ TEST(PreflightSize, StepsRowsAndMemoryAreBoundedNamingTheKey) {
       {"output.rate 1e12", head + "output:\n  rate: 1.0e12\n", "s.yaml:4: output.rate: "},
       {"dt 1e-12 at rate 0", head + "integrator:\n  dt: 1.0e-12\noutput:\n  rate: 0\n", "s.yaml:4: integrator.dt: "},
       {"duration 1e12", head + "run:\n  duration: 1.0e12\n", "s.yaml:4: run.duration: "},
-      {"duration 1e12 and rate 1e12 (the row count overflowed)", head + "run:\n  duration: 1.0e12\noutput:\n  rate: 1.0e12\n",
+      // (adaptive: a fixed step of 1e-4 s would be refused first, longer than the 1e-12 s output interval)
+      {"duration 1e12 and rate 1e12 (the row count overflowed)",
+       head + "run:\n  duration: 1.0e12\noutput:\n  rate: 1.0e12\nintegrator:\n  method: dormand_prince\n",
        "s.yaml:4: run.duration: "},
       // 1e9 rows of 20 columns: within the step bound, beyond any memory
       {"1e9 rows", head + "run:\n  duration: 1.0e5\noutput:\n  rate: 1.0e4\n", "s.yaml:4: run.duration: "},
@@ -263,6 +265,45 @@ TEST(PreflightUsage, UsageErrorsAreOneShortLine) {
   }
   const CliResult r = runCli(dir, "sweep s.yaml --grid gait.alpha=[0.1] --out x --jobs -1");
   EXPECT_EQ(r.err.rfind("snakesim: error: --jobs: '-1' is not a number of threads", 0), 0u) << r.err;
+}
+
+// ---- a fixed step is honoured or refused; no start inside the terrain (issue 18 items 2, 5) ----
+
+TEST(PreflightStep, AFixedStepLongerThanTheOutputIntervalIsRefusedAndNothingIsWritten) {
+  // the issue's command: dt 0.1 with rows at 100 Hz once ran 0.01 s steps and reported dt 0.1
+  const fs::path dir = scratch();
+  const std::string demo = std::string(SNAKESIM_SOURCE_DIR) + "/experiments/demo_serpentine_002.yaml";
+  const CliResult r = runCli(dir, "run " + quote(demo) + " --set integrator.dt=0.1 --set run.duration=1 --out o");
+  expectOneLine(r, "--set: integrator.dt: ", "dt 0.1");
+  EXPECT_NE(r.err.find("output.rate"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "o"));
+}
+
+TEST(PreflightStep, SummaryRecordsTheStepsTaken) {
+  const fs::path dir = scratch();
+  writeFile(dir / "s.yaml", kShort);
+  const CliResult r = runCli(dir, "run s.yaml --set integrator.dt=0.002 --out o");
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "o" / "summary.json"));
+  EXPECT_EQ(j["integrator"]["steps"].get<long>(), 50);
+  EXPECT_NEAR(j["integrator"]["step_min_s"].get<double>(), 0.002, 1e-12);
+  EXPECT_NEAR(j["integrator"]["step_max_s"].get<double>(), 0.002, 1e-12);
+}
+
+TEST(PreflightStart, ARobotThatStartsInsideTheStairIsRefusedAndNothingIsWritten) {
+  // the issue's command: 0.14 m links put links 4-6 inside the stair placed for 0.07 m links
+  const fs::path dir = scratch();
+  const std::string stair = std::string(SNAKESIM_SOURCE_DIR) + "/experiments/paper000_stair.yaml";
+  const CliResult r = runCli(dir, "run " + quote(stair) + " --set robot.link_length=0.14 --out o");
+  EXPECT_EQ(r.code, kExitBadInput) << r.err;
+  EXPECT_EQ(r.err.rfind("snakesim: error: --set: robot.link_length: at t = 0 link 4", 0), 0u) << r.err;
+  EXPECT_EQ(countLines(r.err), 1u) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "o"));
+  // validate refuses it too; with the stair 5 cm ahead of the head (0.89 m) it is accepted
+  EXPECT_EQ(runCli(dir, "validate " + quote(stair) + " --set robot.link_length=0.14").code, kExitBadInput);
+  EXPECT_EQ(runCli(dir, "validate " + quote(stair) + " --set robot.link_length=0.14 --set environment.terrain.stair.x0=0.89")
+                .code,
+            kExitOk);
 }
 
 }  // namespace

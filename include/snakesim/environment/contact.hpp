@@ -92,6 +92,7 @@ struct TerrainSpec {
   std::optional<Step> step;
   std::vector<std::vector<Vec2>> polygons;  ///< extra polygons (closed, validated)
   ContactParams contact;
+  double max_initial_depth = 1e-3;   ///< m, deepest penetration a run may start with (scenario/initial_check)
 };
 void describe(Archive& a, TerrainSpec& t);
 /// Every polygon of the terrain: the ground, the stair, the step, then the extra ones.

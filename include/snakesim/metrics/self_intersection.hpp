@@ -9,6 +9,7 @@
 /// Broad phase: sort and sweep on the links' x extents (O(N log N) plus the
 /// pairs whose boxes overlap), then the exact segment test; simulate() runs
 /// it at every trajectory row (output rate), not every step.
+#include <utility>
 #include <vector>
 
 #include "snakesim/model/data.hpp"
@@ -28,6 +29,8 @@ class SelfIntersectionCheck {
  public:
   /// Number of pairs (i, j), j >= i + 2, whose segments share a point.
   int crossingPairs(const std::vector<Vec2>& points);
+  /// The crossing pair (i, j), j >= i + 2, smallest in (i, j) order, or (-1, -1) when none.
+  std::pair<int, int> firstCrossingPair(const std::vector<Vec2>& points);
   /// The same with the O(N^2) all-pairs loop (the reference the broad phase is tested against).
   static int crossingPairsBruteForce(const std::vector<Vec2>& points);
 

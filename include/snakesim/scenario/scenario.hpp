@@ -150,8 +150,18 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& file,
 std::unique_ptr<System> buildSystem(const Scenario& scenario);
 
 /// Makes a Data for `system` and puts it in the scenario's initial state
-/// (initial.pose, initial.joints, initial.base_velocity) at t = 0.
+/// (initial.pose, initial.joints, initial.base_velocity) at t = 0. Refuses
+/// (checkInitialState) a state that starts inside the terrain or with two
+/// non-adjacent links crossing.
 Data initialData(const Scenario& scenario, const System& system);
+
+/// Throws InputError (the line of the key that places it) when the initial
+/// state `data` penetrates the terrain deeper than
+/// environment.terrain.max_initial_depth anywhere along a link's centre line
+/// (the capsule of radius environment.terrain.contact.radius), or when two
+/// non-adjacent links' centre lines cross. The message names the link, the
+/// face, the depth and the keys that place them. Reads data.q only.
+void checkInitialState(const Scenario& scenario, const System& system, const Data& data);
 
 /// Resolved scenario as YAML text (for summary.json and reports).
 std::string resolvedYaml(const Scenario& scenario);

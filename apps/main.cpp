@@ -199,13 +199,21 @@ int cmdFitMuscle(const std::string& csv, const std::string& out) {
   return kExitOk;
 }
 
-int cmdValidate(const std::string& file, const std::vector<std::string>& sets) {
+int cmdValidate(const std::string& file, const std::vector<std::string>& sets, bool columns) {
   const auto ovs = parseOverrides(sets);
   const Scenario sc = loadScenario(file, ovs);
-  // building the system checks the model as well; nothing runs
+  // building the system checks the model and the initial state as well; nothing runs
   const auto system = buildSystem(sc);
+  (void)initialData(sc, *system);
   checkSize(sc, *system, ovs);
-  fmt::print("ok: {}\n", describeScenario(sc));
+  if (!columns) {
+    fmt::print("ok: {}\n", describeScenario(sc));
+    return kExitOk;
+  }
+  // the trajectory.csv header a run of it writes, one column a line (docs/output_formats.md is checked against it)
+  const std::vector<std::string> names =
+      sc.water.control_oriented ? controlOrientedSystem(sc).trajectoryColumns() : system->trajectoryColumns();
+  for (const auto& n : names) fmt::print("{}\n", n);
   return kExitOk;
 }
 
@@ -529,6 +537,8 @@ int main(int argc, char** argv) {
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", file, "scenario file (YAML)")->required();
   add_sets(validate);
+  bool columns = false;
+  validate->add_flag("--columns", columns, "print the trajectory.csv columns a run would write, one a line");
 
   bool markdown = false;
   CLI::App* keys = app.add_subcommand("keys", "list every scenario key from the schema (type, unit, default, meaning, source)");
@@ -577,7 +587,7 @@ int main(int argc, char** argv) {
     }
     if (run->parsed()) return cmdRun(file, sets, out, run->get_option("--out")->count() > 0, with_report);
     if (sweep->parsed()) return cmdSweep(file, grids, sets, out, jobs, keep_cases, with_report, folder_mode);
-    if (validate->parsed()) return cmdValidate(file, sets);
+    if (validate->parsed()) return cmdValidate(file, sets, columns);
     if (keys->parsed()) {
       fmt::print("{}", scenarioKeysText(markdown));
       return kExitOk;

@@ -180,7 +180,10 @@ export function buildRunPage(root, data, api) {
 
   // Contact force totals and the number of contacts.
   const contact = [];
-  if (S.contact_force_total_N) contact.push({label: 'total contact force', x: plotTime, y: take('contact_force_total_N'), color: TAB10[2], width: 1.4});
+  // (contact_fn_total_N: the sum of the normal forces; fx, fy: the world components of the total force)
+  if (S.contact_fn_total_N) contact.push({label: 'Σ normal force', x: plotTime, y: take('contact_fn_total_N'), color: TAB10[2], width: 1.4});
+  if (S.contact_fx_total_N) contact.push({label: 'Σ Fx (world)', x: plotTime, y: take('contact_fx_total_N'), color: TAB10[0], width: 1.2});
+  if (S.contact_fy_total_N) contact.push({label: 'Σ Fy (world)', x: plotTime, y: take('contact_fy_total_N'), color: TAB10[1], width: 1.2});
   add(timeSpec('plot-contact-force', 'Contact force', 'force (N)', contact));
   if (S.contact_count) add(timeSpec('plot-contact-count', 'Contacts', 'contact points (count)',
     [{label: 'contact points', x: plotTime, y: take('contact_count'), color: TAB10[5], width: 1.2}]));

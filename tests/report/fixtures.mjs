@@ -36,7 +36,7 @@ export function writeRunFixture(dir, options = {}) {
   columns.push('power_abs_W', 'kinetic_energy_J', 'potential_energy_J');
   if (o.spring) for (let i = 1; i <= nj; i++) columns.push(`spring_tau_${i}_Nm`);
   if (o.contacts > 0) {
-    columns.push('contact_count', 'contact_force_total_N');
+    columns.push('contact_count', 'contact_fn_total_N', 'contact_fx_total_N', 'contact_fy_total_N');
     for (let k = 0; k < o.contacts; k++) columns.push(`contact_${k}_x_m`, `contact_${k}_y_m`, `contact_${k}_fx_N`, `contact_${k}_fy_N`);
   }
 
@@ -98,7 +98,7 @@ export function writeRunFixture(dir, options = {}) {
     vals.push(pabs, 0.5 * n * mass * speed * speed, o.plane === 'vertical' ? n * mass * 9.81 * comY : 0);
     if (o.spring) for (let i = 0; i < nj; i++) vals.push(0.8 * tau[i]);
     if (o.contacts > 0) {
-      vals.push(o.contacts, o.contacts * mass * 9.81);
+      vals.push(o.contacts, o.contacts * mass * 9.81, 0.05 * Math.sin(omega * t), o.contacts * mass * 9.81);
       for (let k = 0; k < o.contacts; k++) {
         const j = Math.round(k * n / o.contacts);
         vals.push(px[j] + bx, py[j] + by, 0.05 * Math.sin(omega * t + k), mass * 9.81 * (1 + 0.3 * Math.sin(omega * t)));

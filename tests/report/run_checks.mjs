@@ -35,7 +35,7 @@ export function expectedSeries(header) {
     'plot-torques': tau,
     'plot-spring-torques': count(header, /^spring_tau_\d+_Nm$/),
     'plot-power': (has('power_abs_W') || netPower ? 1 : 0) + (netPower ? 1 : 0),
-    'plot-contact-force': has('contact_force_total_N') ? 1 : 0,
+    'plot-contact-force': ['contact_fn_total_N', 'contact_fx_total_N', 'contact_fy_total_N'].filter(has).length,
     'plot-contact-count': has('contact_count') ? 1 : 0,
     'plot-energy': (has('kinetic_energy_J') ? 1 : 0) + (has('potential_energy_J') ? 1 : 0),
   };

@@ -54,6 +54,14 @@ double betaContinuedFraction(double a, double b, double x) {
 
 }  // namespace
 
+std::string pooledNoteTail(const AnovaTable& t, int df_pooled, int df_error) {
+  std::string s;
+  if (!t.pooled_factors.empty())
+    s += fmt::format(" + pooled factor(s) {} ({} DF)", fmt::join(t.pooled_factors, " "), df_pooled);
+  if (df_error == 0) s += "; no error DF, so F and p are not available (pool factors into the error with --pool)";
+  return s;
+}
+
 std::string snGoalName(SnGoal goal) {
   switch (goal) {
     case SnGoal::Smaller: return "smaller";
@@ -121,64 +129,64 @@ double fDistributionSf(double f, double d1, double d2) {
   return regularisedIncompleteBeta(d2 / 2.0, d1 / 2.0, d2 / (d2 + d1 * f));
 }
 
-AnovaTable anova(const OrthogonalArray& array, const std::vector<int>& factor_columns,
-                 const std::vector<std::string>& factor_names, const std::vector<double>& y) {
-  const int n = array.runs();
-  if (static_cast<int>(y.size()) != n) throw std::invalid_argument("anova: one response per run");
-  if (factor_columns.size() != factor_names.size()) throw std::invalid_argument("anova: one name per factor column");
+AnovaTable anovaOfCases(const std::vector<std::vector<int>>& case_levels, const std::vector<int>& factor_levels,
+                        const std::vector<std::string>& factor_names, const std::vector<double>& y,
+                        const std::vector<std::string>& pool) {
+  const int n = static_cast<int>(case_levels.size());
+  const size_t nf = factor_levels.size();
+  if (static_cast<int>(y.size()) != n) throw std::invalid_argument("anova: one response per case");
+  if (factor_names.size() != nf) throw std::invalid_argument("anova: one name per factor");
+  for (const auto& c : case_levels)
+    if (c.size() != nf) throw std::invalid_argument("anova: one level per factor in each case");
+  std::string why;
+  if (!hasProportionalFrequencies(case_levels, factor_levels, &why))
+    throw std::invalid_argument("anova: the cases are not orthogonal (" + why + ")");
+  for (const auto& p : pool)
+    if (std::find(factor_names.begin(), factor_names.end(), p) == factor_names.end())
+      throw std::invalid_argument(fmt::format("anova: '{}' is pooled but is not a factor", p));
   const double grand = mean(y);
   double ss_total = 0.0;
   for (double v : y) ss_total += (v - grand) * (v - grand);
-  // SS of one column: sum over levels n_l (ybar_l - ybar)^2
-  auto column_ss = [&](int c) {
-    std::vector<double> sum(array.levels[c], 0.0);
-    std::vector<int> count(array.levels[c], 0);
-    for (int r = 0; r < n; ++r) {
-      sum[array.table[r][c]] += y[r];
-      ++count[array.table[r][c]];
-    }
-    double ss = 0.0;
-    for (int l = 0; l < array.levels[c]; ++l) {
-      const double d = sum[l] / count[l] - grand;
-      ss += count[l] * d * d;
-    }
-    return ss;
-  };
   AnovaTable t;
-  int df_factors = 0, df_columns = 0;
-  double ss_factors = 0.0;
-  for (size_t f = 0; f < factor_columns.size(); ++f) {
+  // SS of a factor: sum over levels n_l (ybar_l - ybar)^2
+  int df_model = 0, df_pooled = 0;
+  double ss_model = 0.0, ss_pooled = 0.0;
+  for (size_t f = 0; f < nf; ++f) {
+    std::vector<double> sum(factor_levels[f], 0.0);
+    std::vector<int> count(factor_levels[f], 0);
+    for (int r = 0; r < n; ++r) {
+      sum[case_levels[r][f]] += y[r];
+      ++count[case_levels[r][f]];
+    }
     AnovaRow row;
     row.source = factor_names[f];
-    row.df = array.levels[factor_columns[f]] - 1;
-    row.ss = column_ss(factor_columns[f]);
+    row.df = factor_levels[f] - 1;
+    for (int l = 0; l < factor_levels[f]; ++l) {
+      const double d = sum[l] / count[l] - grand;
+      row.ss += count[l] * d * d;
+    }
     row.ms = row.ss / row.df;
-    df_factors += row.df;
-    ss_factors += row.ss;
+    row.pooled = std::find(pool.begin(), pool.end(), row.source) != pool.end();
+    df_model += row.df;
+    ss_model += row.ss;
+    if (row.pooled) {
+      df_pooled += row.df;
+      ss_pooled += row.ss;
+      t.pooled_factors.push_back(row.source);
+    }
     t.rows.push_back(row);
   }
-  for (int c = 0; c < array.columns(); ++c) {
-    df_columns += array.levels[c] - 1;
-    if (std::find(factor_columns.begin(), factor_columns.end(), c) == factor_columns.end()) t.pooled_columns.push_back(c);
-  }
-  t.df_outside_columns = (n - 1) - df_columns;
+  if (n - 1 - df_model < 0)
+    throw std::invalid_argument(fmt::format("anova: {} cases cannot hold {} factor DF", n, df_model));
   AnovaRow error;
   error.source = "error";
-  error.df = (n - 1) - df_factors;
-  // the residual, never below zero from round-off
-  error.ss = std::max(0.0, ss_total - ss_factors);
+  // the residual of the unpooled factors; never below zero from round-off
+  error.df = (n - 1) - df_model + df_pooled;
+  error.ss = std::max(0.0, ss_total - ss_model) + ss_pooled;
   error.ms = error.df > 0 ? error.ss / error.df : 0.0;
-  const int df_pooled = error.df - t.df_outside_columns;
-  std::string cols;
-  for (int c : t.pooled_columns) cols += fmt::format("{}{}", cols.empty() ? "" : " ", c + 1);
-  t.pooled_note = fmt::format("error = {} unassigned column(s) [{}] ({} DF){}", t.pooled_columns.size(), cols, df_pooled,
-                              t.df_outside_columns > 0
-                                  ? fmt::format(" + {} DF that no column of {} carries", t.df_outside_columns, array.name)
-                                  : "");
-  if (error.df == 0) t.pooled_note += "; no error DF, so no F or p (use a larger array)";
   for (auto& row : t.rows) {
     row.contribution_percent = ss_total > 0.0 ? 100.0 * row.ss / ss_total : 0.0;
-    if (error.df > 0) {
+    if (error.df > 0 && !row.pooled) {
       row.f = error.ms > 0.0 ? row.ms / error.ms : std::numeric_limits<double>::infinity();
       row.p = fDistributionSf(*row.f, row.df, error.df);
     }
@@ -189,33 +197,73 @@ AnovaTable anova(const OrthogonalArray& array, const std::vector<int>& factor_co
   total.source = "total";
   total.df = n - 1;
   total.ss = ss_total;
-  total.ms = ss_total / (n - 1);
+  total.ms = n > 1 ? ss_total / (n - 1) : 0.0;
   total.contribution_percent = 100.0;
   t.rows.push_back(total);
+  t.pooled_note = fmt::format("error = residual of the {} cases ({} DF)", n, (n - 1) - df_model) +
+                  pooledNoteTail(t, df_pooled, error.df);
   return t;
 }
 
-std::vector<MainEffect> mainEffects(const OrthogonalArray& array, const std::vector<int>& factor_columns,
-                                    const std::vector<std::string>& factor_names,
-                                    const std::vector<std::vector<std::string>>& factor_values,
-                                    const std::vector<double>& sn, const std::vector<double>& response) {
+AnovaTable anova(const OrthogonalArray& array, const std::vector<int>& factor_columns,
+                 const std::vector<std::string>& factor_names, const std::vector<double>& y,
+                 const std::vector<std::string>& pool) {
+  const int n = array.runs();
+  if (static_cast<int>(y.size()) != n) throw std::invalid_argument("anova: one response per run");
+  if (factor_columns.size() != factor_names.size()) throw std::invalid_argument("anova: one name per factor column");
+  std::vector<int> levels;
+  for (int c : factor_columns) levels.push_back(array.levels[c]);
+  std::vector<std::vector<int>> rows;
+  for (const auto& run : array.table) {
+    std::vector<int> r;
+    for (int c : factor_columns) r.push_back(run[c]);
+    rows.push_back(r);
+  }
+  AnovaTable t = anovaOfCases(rows, levels, factor_names, y, pool);
+  int df_columns = 0, df_factors = 0;
+  for (int l : levels) df_factors += l - 1;
+  for (int c = 0; c < array.columns(); ++c) {
+    df_columns += array.levels[c] - 1;
+    if (std::find(factor_columns.begin(), factor_columns.end(), c) == factor_columns.end()) t.pooled_columns.push_back(c);
+  }
+  t.df_outside_columns = (n - 1) - df_columns;
+  const int df_unassigned = (n - 1) - df_factors - t.df_outside_columns;
+  std::string cols;
+  for (int c : t.pooled_columns) cols += fmt::format("{}{}", cols.empty() ? "" : " ", c + 1);
+  std::string note = fmt::format("error = {} unassigned column(s) [{}] ({} DF){}", t.pooled_columns.size(), cols,
+                                 df_unassigned,
+                                 t.df_outside_columns > 0
+                                     ? fmt::format(" + {} DF that no column of {} carries", t.df_outside_columns, array.name)
+                                     : "");
+  int df_pooled = 0;
+  for (const auto& row : t.rows)
+    if (row.pooled) df_pooled += row.df;
+  t.pooled_note = note + pooledNoteTail(t, df_pooled, t.rows[t.rows.size() - 2].df);
+  return t;
+}
+
+std::vector<MainEffect> mainEffectsOfCases(const std::vector<std::vector<int>>& case_levels,
+                                           const std::vector<int>& factor_levels,
+                                           const std::vector<std::string>& factor_names,
+                                           const std::vector<std::vector<std::string>>& factor_values,
+                                           const std::vector<double>& sn, const std::vector<double>& response) {
   std::vector<MainEffect> effects;
-  for (size_t f = 0; f < factor_columns.size(); ++f) {
-    const int c = factor_columns[f];
-    const int nl = array.levels[c];
+  for (size_t f = 0; f < factor_levels.size(); ++f) {
+    const int nl = factor_levels[f];
     MainEffect e;
     e.factor = factor_names[f];
     e.values = factor_values[f];
     e.mean_sn.assign(nl, 0.0);
     e.mean_response.assign(nl, 0.0);
     e.count.assign(nl, 0);
-    for (int r = 0; r < array.runs(); ++r) {
-      const int l = array.table[r][c];
+    for (size_t r = 0; r < case_levels.size(); ++r) {
+      const int l = case_levels[r][f];
       e.mean_sn[l] += sn[r];
       e.mean_response[l] += response[r];
       ++e.count[l];
     }
     for (int l = 0; l < nl; ++l) {
+      if (e.count[l] == 0) throw std::invalid_argument(fmt::format("main effects: {} has no case at level {}", e.factor, l + 1));
       e.mean_sn[l] /= e.count[l];
       e.mean_response[l] /= e.count[l];
     }
@@ -229,6 +277,21 @@ std::vector<MainEffect> mainEffects(const OrthogonalArray& array, const std::vec
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return effects[a].delta_sn > effects[b].delta_sn; });
   for (size_t i = 0; i < order.size(); ++i) effects[order[i]].rank = static_cast<int>(i) + 1;
   return effects;
+}
+
+std::vector<MainEffect> mainEffects(const OrthogonalArray& array, const std::vector<int>& factor_columns,
+                                    const std::vector<std::string>& factor_names,
+                                    const std::vector<std::vector<std::string>>& factor_values,
+                                    const std::vector<double>& sn, const std::vector<double>& response) {
+  std::vector<int> levels;
+  for (int c : factor_columns) levels.push_back(array.levels[c]);
+  std::vector<std::vector<int>> rows;
+  for (const auto& run : array.table) {
+    std::vector<int> r;
+    for (int c : factor_columns) r.push_back(run[c]);
+    rows.push_back(r);
+  }
+  return mainEffectsOfCases(rows, levels, factor_names, factor_values, sn, response);
 }
 
 TaguchiPrediction predictOptimum(const std::vector<MainEffect>& effects, const std::vector<double>& sn,

@@ -169,6 +169,108 @@ TEST(Anova, SaturatedDesignHasNoFOrP) {
   for (int f = 0; f < 4; ++f) EXPECT_FALSE(t.rows[f].f.has_value());
 }
 
+// The 8 cases of a 2 x 4 full factorial (K, alpha) with a response that has an interaction.
+struct Factorial24 {
+  std::vector<std::vector<int>> cases;
+  std::vector<double> y;
+};
+Factorial24 factorial24() {
+  Factorial24 d;
+  const double k_effect[2] = {-1.0, 1.0}, a_effect[4] = {0.5, -0.2, 0.3, -0.6};
+  for (int k = 0; k < 2; ++k)
+    for (int a = 0; a < 4; ++a) {
+      d.cases.push_back({k, a});
+      d.y.push_back(10.0 + k_effect[k] + a_effect[a] + 0.1 * (k == 1 && a == 2) - 0.05 * (k == 0 && a == 3));
+    }
+  return d;
+}
+
+TEST(Anova, DistinctCasesCarryTheErrorAndRepeatsDoNot) {
+  const Factorial24 d = factorial24();
+  const AnovaTable t = anovaOfCases(d.cases, {2, 4}, {"K", "alpha"}, d.y);
+  ASSERT_EQ(t.rows.size(), 4u);
+  // 8 cases: 7 DF, 1 + 3 for the factors, 3 for the error (the K x alpha interaction)
+  EXPECT_EQ(t.rows[0].df, 1);
+  EXPECT_EQ(t.rows[1].df, 3);
+  EXPECT_EQ(t.rows[2].df, 3);
+  EXPECT_EQ(t.rows[3].df, 7);
+  // the interaction by hand: the residual of the additive fit
+  double grand = 0.0;
+  for (double v : d.y) grand += v / 8.0;
+  std::vector<double> k_mean(2, 0.0), a_mean(4, 0.0);
+  for (size_t i = 0; i < 8; ++i) {
+    k_mean[d.cases[i][0]] += d.y[i] / 4.0;
+    a_mean[d.cases[i][1]] += d.y[i] / 2.0;
+  }
+  double ss_res = 0.0;
+  for (size_t i = 0; i < 8; ++i) {
+    const double fit = k_mean[d.cases[i][0]] + a_mean[d.cases[i][1]] - grand;
+    ss_res += (d.y[i] - fit) * (d.y[i] - fit);
+  }
+  EXPECT_NEAR(t.rows[2].ss, ss_res, kSsTolerance);
+  ASSERT_TRUE(t.rows[0].f.has_value());
+  EXPECT_NEAR(*t.rows[0].f, t.rows[0].ss / (ss_res / 3.0), 1e-9 * *t.rows[0].f);
+  EXPECT_NEAR(*t.rows[0].p, fDistributionSf(*t.rows[0].f, 1.0, 3.0), kExact);
+  // the same 8 cases each given 4 times claim 24 error DF that deterministic repeats do not have:
+  // the SS are the same, the F is inflated (what L32 did to the README example)
+  std::vector<std::vector<int>> repeated;
+  std::vector<double> y4;
+  for (int rep = 0; rep < 4; ++rep)
+    for (size_t i = 0; i < 8; ++i) {
+      repeated.push_back(d.cases[i]);
+      y4.push_back(d.y[i]);
+    }
+  const AnovaTable as_replicates = anovaOfCases(repeated, {2, 4}, {"K", "alpha"}, y4);
+  EXPECT_EQ(as_replicates.rows[2].df, 27);
+  EXPECT_NEAR(as_replicates.rows[0].ss, 4.0 * t.rows[0].ss, kSsTolerance);
+  EXPECT_GT(*as_replicates.rows[0].f, 8.0 * *t.rows[0].f);
+}
+
+TEST(Anova, PoolingMovesAFactorIntoTheError) {
+  const Factorial24 d = factorial24();
+  const AnovaTable plain = anovaOfCases(d.cases, {2, 4}, {"K", "alpha"}, d.y);
+  const AnovaTable t = anovaOfCases(d.cases, {2, 4}, {"K", "alpha"}, d.y, {"alpha"});
+  EXPECT_EQ(t.pooled_factors, (std::vector<std::string>{"alpha"}));
+  EXPECT_TRUE(t.rows[1].pooled);
+  EXPECT_FALSE(t.rows[0].pooled);
+  EXPECT_FALSE(t.rows[1].f.has_value());
+  EXPECT_FALSE(t.rows[1].p.has_value());
+  // SS and contribution of the pooled factor stay on its line; the error holds them too
+  EXPECT_NEAR(t.rows[1].ss, plain.rows[1].ss, kSsTolerance);
+  EXPECT_EQ(t.rows[2].df, 6);
+  EXPECT_NEAR(t.rows[2].ss, plain.rows[2].ss + plain.rows[1].ss, kSsTolerance);
+  EXPECT_NEAR(*t.rows[0].f, t.rows[0].ss / (t.rows[2].ss / 6.0), 1e-9 * *t.rows[0].f);
+  EXPECT_NEAR(*t.rows[0].p, fDistributionSf(*t.rows[0].f, 1.0, 6.0), kExact);
+  EXPECT_NE(t.pooled_note.find("pooled factor(s) alpha (3 DF)"), std::string::npos) << t.pooled_note;
+  EXPECT_THROW(anovaOfCases(d.cases, {2, 4}, {"K", "alpha"}, d.y, {"beta"}), std::invalid_argument);
+}
+
+TEST(Anova, ZeroErrorDfGivesSsAndContributionButNoFOrP) {
+  // K x alpha as a third factor (8 levels would be needed): use the L8(4^1 2^4) saturated instead
+  const OrthogonalArray a = standardArray("L8(4^1 2^4)");
+  const std::vector<double> y = additiveResponse(a, {0, 1, 2, 3, 4}, {{1, 0, -1, 0}, {0.5, -0.5}, {0.2, -0.2}, {0, 0}, {1, -1}}, 3.0);
+  const AnovaTable t = anova(a, {0, 1, 2, 3, 4}, {"a", "b", "c", "d", "e"}, y);
+  EXPECT_EQ(t.rows[5].df, 0);
+  double pct = 0.0;
+  for (int f = 0; f < 5; ++f) {
+    EXPECT_FALSE(t.rows[f].f.has_value());
+    EXPECT_FALSE(t.rows[f].p.has_value());
+    pct += t.rows[f].contribution_percent;
+  }
+  EXPECT_NEAR(pct, 100.0, 1e-9);
+  EXPECT_NE(t.pooled_note.find("F and p are not available"), std::string::npos) << t.pooled_note;
+  // pooling the smallest factors gives the others F and p (Taguchi practice)
+  const AnovaTable p = anova(a, {0, 1, 2, 3, 4}, {"a", "b", "c", "d", "e"}, y, {"c", "d"});
+  EXPECT_EQ(p.rows[5].df, 2);
+  EXPECT_TRUE(p.rows[0].f.has_value());
+  EXPECT_FALSE(p.rows[2].f.has_value());
+}
+
+TEST(Anova, CasesThatAreNotOrthogonalAreRefused) {
+  EXPECT_THROW(anovaOfCases({{0, 0}, {0, 1}, {1, 0}, {1, 1}, {0, 0}}, {2, 2}, {"a", "b"}, {1, 2, 3, 4, 5}),
+               std::invalid_argument);
+}
+
 TEST(Prediction, AdditiveModelFindsTheBestCombination) {
   const OrthogonalArray a = standardArray("L32");
   const std::vector<int> cols = {0, 1, 2, 3};

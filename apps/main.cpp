@@ -11,6 +11,7 @@
 #include <exception>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -259,9 +260,15 @@ int cmdExportMjcf(const std::string& file, const std::vector<std::string>& sets,
 
 struct TaguchiArgs {
   std::vector<std::string> factors;
-  std::string response, goal = "smaller", array;
+  std::string response, goal = "smaller", array, pool;
   std::optional<double> target;
 };
+
+// The F or p cell of an ANOVA line that has none.
+std::string fNone(const AnovaRow& r) {
+  if (r.source == "error" || r.source == "total") return "";
+  return r.pooled ? "pooled" : "n/a";
+}
 
 int cmdTaguchi(const std::string& file, const TaguchiArgs& a, const std::vector<std::string>& sets,
                const std::string& out, int jobs, FolderMode mode, bool with_report) {
@@ -273,14 +280,23 @@ int cmdTaguchi(const std::string& file, const TaguchiArgs& a, const std::vector<
   opt.goal = a.goal == "larger" ? SnGoal::Larger : a.goal == "nominal" ? SnGoal::Nominal : SnGoal::Smaller;
   opt.target = a.target;
   opt.array = a.array;
+  // --pool K1,K2: factor keys, comma separated
+  if (!a.pool.empty()) {
+    std::stringstream ss(a.pool);
+    for (std::string k; std::getline(ss, k, ',');) {
+      const size_t b = k.find_first_not_of(" \t"), e = k.find_last_not_of(" \t");
+      if (b == std::string::npos) throw InputError("--pool", 0, a.pool, "an empty factor key; give K1,K2,...");
+      opt.pool.push_back(k.substr(b, e - b + 1));
+    }
+  }
   opt.out_dir = out;
   opt.jobs = jobs;
   opt.progress = stderrIsTerminal();
   opt.folder_mode = mode;
   const TaguchiResult res = runTaguchi(file, opt);
   const std::filesystem::path dir(out);
-  fmt::print("taguchi: {} runs of {} ({} completed, {} failed{}); wrote {}\n", res.array.runs(), res.array.name,
-             res.run.completed, res.run.failed,
+  fmt::print("taguchi: {} runs of {}, {} distinct case(s) simulated ({} completed, {} failed{}); wrote {}\n",
+             res.array.runs(), res.array.name, res.design.cases(), res.run.completed, res.run.failed,
              res.run.resumed ? fmt::format(", {} read back by --resume", res.run.resumed) : "", (dir / "runs.csv").string());
   if (with_report) report(out);
   if (!res.analysed) {
@@ -292,7 +308,8 @@ int cmdTaguchi(const std::string& file, const TaguchiArgs& a, const std::vector<
   fmt::print("  {:<24} {:>3} {:>12} {:>12} {:>12} {:>10} {:>8}\n", "source", "DF", "SS", "MS", "F", "p", "%");
   for (const auto& r : res.anova_sn.rows)
     fmt::print("  {:<24} {:>3} {:>12.6g} {:>12.6g} {:>12} {:>10} {:>8.4g}\n", r.source, r.df, r.ss, r.ms,
-               r.f ? fmt::format("{:.6g}", *r.f) : "", r.p ? fmt::format("{:.3g}", *r.p) : "", r.contribution_percent);
+               r.f ? fmt::format("{:.6g}", *r.f) : fNone(r), r.p ? fmt::format("{:.3g}", *r.p) : fNone(r),
+               r.contribution_percent);
   fmt::print("main effects (mean S/N per level, dB):\n");
   for (const auto& e : res.effects) {
     std::string levels;
@@ -484,7 +501,9 @@ int main(int argc, char** argv) {
   taguchi->add_option("--goal", tg.goal, "smaller | larger | nominal (the-better / the-best)")
       ->check(CLI::IsMember({"smaller", "larger", "nominal"}));
   taguchi->add_option("--target", tg.target, "the nominal response (with --goal nominal)");
-  taguchi->add_option("--array", tg.array, "force an array: L4 L8 L9 L16 L16(4^5) L18 L27 L32");
+  taguchi->add_option("--array", tg.array,
+                      "force an array: L4 L8 'L8(4^1 2^4)' L9 L16 'L16(4^5)' 'L16(4^k 2^m)' L18 L27 L32");
+  taguchi->add_option("--pool", tg.pool, "factor keys pooled into the ANOVA error, as K1,K2 (Taguchi pooling)");
   add_sets(taguchi);
   taguchi->add_option("--out", out, "output folder")->required();
   taguchi->add_option("--jobs", jobs, "threads (default: all cores)")->check(CLI::NonNegativeNumber);

@@ -1,10 +1,12 @@
 #pragma once
 /// A Taguchi study over scenario keys (paper 002 sec. III): the factors on
 /// the columns of an orthogonal array (studies/orthogonal_array.hpp), one
-/// case per run through runStudyCases (resumable, bitwise the same for any
-/// --jobs), then S/N ratios, main effects, ANOVA on the S/N and on the raw
-/// response (studies/taguchi.hpp), the additive-model optimum and its
-/// confirmation run. Files in DIR: design.csv, runs.csv, anova.csv,
+/// case per distinct parameter set through runStudyCases (resumable, bitwise
+/// the same for any --jobs; a run with the parameter set of an earlier run
+/// reuses its case and is not simulated again), then S/N ratios, main
+/// effects, ANOVA on the S/N and on the raw response over the distinct cases
+/// (studies/taguchi.hpp; deterministic repeats are not replicates), the
+/// additive-model optimum and its confirmation run. Files in DIR: design.csv, runs.csv, anova.csv,
 /// main_effects.csv, optimum.json (docs/studies.md).
 #include <optional>
 #include <string>
@@ -32,6 +34,7 @@ struct TaguchiOptions {
   std::vector<Override> overrides;     ///< --set, applied before the factor levels
   std::vector<TaguchiFactor> factors;  ///< in the order they take the array's columns
   std::string array;                   ///< --array name; "" = the smallest that holds the factors
+  std::vector<std::string> pool;       ///< --pool: factor keys pooled into the ANOVA error (Taguchi pooling)
   std::string response;                ///< a metric name (metricNames())
   SnGoal goal = SnGoal::Smaller;
   std::optional<double> target;        ///< nominal-the-best target (required for Nominal)
@@ -44,8 +47,9 @@ struct TaguchiOptions {
 struct TaguchiResult {
   OrthogonalArray array;
   std::vector<int> columns;            ///< (factors) 0-based array column of each factor
-  StudyRun run;                        ///< the design's runs
-  std::vector<double> response, sn;    ///< (runs) the response and its S/N (dB); empty if a run failed
+  TaguchiDesign design;                ///< the runs' factor levels and the distinct cases
+  StudyRun run;                        ///< the simulated cases (one per distinct parameter set)
+  std::vector<double> response, sn;    ///< (cases) the response and its S/N (dB); empty if a case failed
   std::vector<MainEffect> effects;
   AnovaTable anova_sn, anova_response;
   TaguchiPrediction prediction;

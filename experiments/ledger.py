@@ -177,12 +177,14 @@ class Runner:
         self.tasks[name] = ["sweep", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name), "--force"] + \
                            [x for g in grids for x in ("--grid", g)] + [x for s in sets for x in ("--set", s)]
 
-    def taguchi(self, name, scenario, factors, response, goal, sets=()):
-        """A Taguchi study (snakesim taguchi): one thread, since the ledger runs tasks side by side."""
+    def taguchi(self, name, scenario, factors, response, goal, sets=(), array=None):
+        """A Taguchi study (snakesim taguchi): one thread, since the ledger runs tasks side by side;
+        array forces one (--array), None = the smallest that holds the factors."""
         if not self.wanted(name):
             return
         self.tasks[name] = ["taguchi", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name),
                             "--response", response, "--goal", goal, "--jobs", "1", "--force"] + \
+                           (["--array", array] if array else []) + \
                            [x for f in factors for x in ("--factor", f)] + [x for s in sets for x in ("--set", s)]
 
     def search(self, name, scenario, key, bracket, tol, maximise, sets=()):
@@ -354,8 +356,9 @@ def plan(r, quick):
             r.sweep(f"p001_{m}_{p}", sc, shape + [g], sets + (["run.duration=6"] if quick else []))
     for fr in ("coulomb", "viscous"):
         r.run(f"p002_{fr}", f"paper002_{fr}.yaml", ["run.duration=4"] if quick else [])
+        # paper 002's own array, L32 (the smallest for its factors would be L16(4^4 2^3))
         r.taguchi(f"p002_taguchi_{fr}", f"paper002_{fr}.yaml", P002_FACTORS, "energy_per_distance_J_per_m", "smaller",
-                  ["run.duration=4"] if quick else [])
+                  ["run.duration=4"] if quick else [], array="L32")
     r.run("p003_locomotion", "paper003_locomotion.yaml", ["run.duration=2"] if quick else [])
     for case in ("case1", "case2"):
         for axis, sets in P004_AXES.items():

@@ -3,7 +3,8 @@
 # Coulomb friction (paper002_coulomb.yaml, eq 15) and once with viscous
 # friction (paper002_viscous.yaml, eq 16). Factors and levels: paper 002
 # Table 1; the L32(2^1 4^9) columns 1-4 reproduce the rows the paper prints
-# (Tables 2-3). Response: energy per distance (paper 002 eq 14),
+# (Tables 2-3). --array L32 because that is the paper's array (the smallest
+# that holds these factors is L16(4^4 2^3)); its 32 runs are 32 distinct cases. Response: energy per distance (paper 002 eq 14),
 # smaller-the-better S/N (eqs 17-18). Nothing here is tuned to the paper:
 # the values the paper leaves out are in the two YAML files with reasons.
 #
@@ -23,7 +24,7 @@ for friction in coulomb viscous; do
     --factor 'robot.link_length=0.08,0.10,0.12,0.14' \
     --factor 'robot.link_mass=0.10,0.12,0.14,0.16' \
     --factor 'gait.alpha=0.4,0.5,0.6,0.7' \
-    --response energy_per_distance_J_per_m --goal smaller \
+    --response energy_per_distance_J_per_m --goal smaller --array L32 \
     --out "$OUT/$friction" --resume
 done
 if [ "${1:-}" = "--docs" ]; then

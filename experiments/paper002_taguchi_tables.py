@@ -78,7 +78,9 @@ def tables(out, friction):
     for r in anova:
         name = SYMBOL.get(r["source"], r["source"])
         p = pa.get(name, (None, None, None))
-        lines.append(f"| {name} | {r['df']} | {g(r['ss'])} | {g(r['f'])} | {g(r['p'], 2)} | {g(r['contribution_percent'], 3)} "
+        # anova.csv writes nan where there is no F or p: blank on the error and total lines, n/a on a factor's
+        f, pv = ("", "") if r["source"] in ("error", "total") else (g(r["f"]), g(r["p"], 2))
+        lines.append(f"| {name} | {r['df']} | {g(r['ss'])} | {f} | {pv} | {g(r['contribution_percent'], 3)} "
                      f"| {p[0] if p[0] is not None else ''} | {g(p[1]) if p[1] is not None else ''} | {g(p[2]) if p[2] else ''} |")
     lines += ["", f"Error: {opt['anova_error']['sn']}.", ""]
     # printed rows

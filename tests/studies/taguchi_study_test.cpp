@@ -76,6 +76,9 @@ TEST(TaguchiStudy, L32StudyWritesItsFilesAndTheAnalysisHolds) {
   ASSERT_TRUE(res.analysed) << res.analysis_note;
   EXPECT_EQ(res.array.name, "L32(2^1 4^9)");
   EXPECT_EQ(res.columns, (std::vector<int>{0, 1, 2, 3}));
+  // paper 002's 32 runs are 32 distinct parameter sets: none is reused
+  EXPECT_EQ(res.design.cases(), 32);
+  EXPECT_EQ(res.run.cases.size(), 32u);
   for (const char* f : {"design.csv", "runs.csv", "anova.csv", "main_effects.csv", "optimum.json", "timings.csv"})
     EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
   // design.csv row 29 is paper 002's: K_n 2, l 0.14, m 0.1, alpha 0.6

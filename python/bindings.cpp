@@ -501,7 +501,7 @@ PYBIND11_MODULE(_snakesim, m) {
       "_taguchi",
       [](const std::string& path, const std::vector<std::string>& factors, const std::string& response,
          const std::string& goal, std::optional<double> target, const std::string& array, const py::dict& set,
-         int jobs, const std::string& out, const std::string& mode) {
+         int jobs, const std::string& out, const std::string& mode, const std::vector<std::string>& pool) {
         if (jobs < 0) throw py::value_error("jobs: expected an int >= 0 (0 = all cores), got " + std::to_string(jobs));
         if (goal != "smaller" && goal != "larger" && goal != "nominal")
           throw py::value_error("goal: expected 'smaller', 'larger' or 'nominal', got '" + goal + "'");
@@ -512,6 +512,7 @@ PYBIND11_MODULE(_snakesim, m) {
         opt.goal = goal == "larger" ? SnGoal::Larger : goal == "nominal" ? SnGoal::Nominal : SnGoal::Smaller;
         opt.target = target;
         opt.array = array;
+        opt.pool = pool;
         opt.out_dir = out;
         opt.jobs = jobs;
         opt.folder_mode = folderModeOf(mode);
@@ -526,12 +527,14 @@ PYBIND11_MODULE(_snakesim, m) {
         d["completed"] = res.run.completed;
         d["failed"] = res.run.failed;
         d["resumed"] = res.run.resumed;
+        d["runs"] = res.array.runs();
+        d["cases"] = res.design.cases();
         d["confirmation_completed"] = res.confirmation.completed;
         d["confirmation_failure"] = res.confirmation.failure;
         return d;
       },
       py::arg("path"), py::arg("factors"), py::arg("response"), py::arg("goal"), py::arg("target"),
-      py::arg("array"), py::arg("set"), py::arg("jobs"), py::arg("out"), py::arg("mode"));
+      py::arg("array"), py::arg("set"), py::arg("jobs"), py::arg("out"), py::arg("mode"), py::arg("pool"));
   m.def(
       "_search",
       [](const std::string& path, const std::string& key, double lo, double hi, double tol, const std::string& maximise,

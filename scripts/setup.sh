@@ -14,8 +14,9 @@ APT_PACKAGES=(
   libnlopt-cxx-dev libopenmpi-dev openmpi-bin
   # fuzzing and sanitizers (libFuzzer, ASan/UBSan runtimes)
   clang-14 libclang-rt-14-dev
-  # Python module and its tests and examples (Debian's /usr/bin/python3)
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  # Python module and its tests and examples (Debian's /usr/bin/python3); statsmodels: the
+  # independent ANOVA the Taguchi test compares with (python/tests/test_taguchi_anova.py)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-statsmodels
   ccache
 )
 

@@ -143,15 +143,17 @@ def _levels_text(key, levels):
 
 
 def taguchi(scenario, factors, response, goal="smaller", target=None, array=None, set=None, jobs=0,
-            out=None, resume=False, force=False):
+            out=None, resume=False, force=False, pool=None):
     """taguchi(scenario, factors, response, goal="smaller", target=None, array=None, set=None, jobs=0,
-            out=None, resume=False, force=False) -> StudyTables
+            out=None, resume=False, force=False, pool=None) -> StudyTables
 
     A Taguchi study as `snakesim taguchi` runs it (paper 002 sec. III;
     docs/studies.md): the factors on the columns of an orthogonal array, one
-    run per row (on `jobs` threads, 0 = all cores; the tables do not depend
-    on jobs), S/N ratios (dB), main effects, ANOVA of the S/N and of the
-    response, the additive-model optimum and its confirmation run.
+    simulation per distinct parameter set (a row of the array that repeats
+    an earlier row's set reuses its case; on `jobs` threads, 0 = all cores;
+    the tables do not depend on jobs), S/N ratios (dB), main effects, ANOVA
+    of the S/N and of the response over the distinct cases, the
+    additive-model optimum and its confirmation run.
 
     scenario: a scenario file path. factors: {dotted key: levels} in the
     order they take the array's columns, levels a list (2 to 4 values, e.g.
@@ -159,16 +161,21 @@ def taguchi(scenario, factors, response, goal="smaller", target=None, array=None
     name of summary.json (SI unit in the name, e.g.
     "energy_per_distance_J_per_m"). goal: "smaller", "larger" or "nominal"
     (the-better / the-best; nominal needs target, in the response's unit).
-    array: force one ("L4", "L8", "L9", "L16", "L16(4^5)", "L18", "L27",
-    "L32"); None = the smallest that holds the factors. set: {key: value}
-    applied to every run. out: the study folder (kept; None = a temporary one);
-    resume/force: as --resume/--force for a used folder.
+    array: force one ("L4", "L8", "L8(4^1 2^4)", "L9", "L16", "L16(4^5)",
+    "L16(4^k 2^m)", "L18", "L27", "L32"); None = the smallest that holds the
+    factors. set: {key: value} applied to every run. out: the study folder
+    (kept; None = a temporary one); resume/force: as --resume/--force for a
+    used folder. pool: factor keys pooled into the ANOVA error (as --pool;
+    Taguchi pooling), e.g. ["gait.alpha"].
 
     Returns StudyTables with "design", "runs", "main_effects", "anova"
     (dicts column -> array (rows,), as design.csv, runs.csv,
-    main_effects.csv, anova.csv), "optimum" (optimum.json) and "status"
-    ({"analysed", "analysis_note", "completed", "failed", "resumed",
-    "confirmation_completed", "confirmation_failure"}). When a run did not
+    main_effects.csv, anova.csv; anova "f" and "p" are float64, NaN where
+    there is none: error and total lines, pooled factors, and every factor
+    when the error has 0 DF), "optimum" (optimum.json) and "status"
+    ({"analysed", "analysis_note", "completed", "failed", "resumed", "runs",
+    "cases", "confirmation_completed", "confirmation_failure"}; cases: the
+    distinct parameter sets simulated). When a run did not
     complete there is no analysis: status["analysed"] is False and the note
     says why (the CLI exits 3 then).
     """
@@ -180,9 +187,18 @@ def taguchi(scenario, factors, response, goal="smaller", target=None, array=None
         raise TypeError(f"jobs: expected an int >= 0 (0 = all cores), got {type(jobs).__name__}")
     target = None if target is None else float(target)
     mode = _mode(resume, force)
-    return _in_folder(out, lambda d: _snakesim._taguchi(path, texts, str(response), str(goal), target, array or "",
-                                                        _set(set), jobs, d, mode),
-                      ["design", "runs", "main_effects", "anova"], ["optimum"])
+    if pool is None:
+        pool = []
+    elif isinstance(pool, str) or not all(isinstance(k, str) for k in pool):
+        raise TypeError("pool: expected a list of factor keys (str), e.g. ['gait.alpha']")
+    res = _in_folder(out, lambda d: _snakesim._taguchi(path, texts, str(response), str(goal), target, array or "",
+                                                       _set(set), jobs, d, mode, list(pool)),
+                     ["design", "runs", "main_effects", "anova"], ["optimum"])
+    # F and p as numbers (NaN where there is none), whatever the other rows hold
+    if "anova" in res:
+        for k in ("f", "p"):
+            res["anova"][k] = np.asarray(res["anova"][k], dtype=np.float64)
+    return res
 
 
 def _direction(maximise, minimise):

@@ -55,6 +55,16 @@ snakesim_report_test(report_taguchi study_report_test.mjs 600
   --name taguchi -- taguchi ${SNAKESIM_REPORT_DEMO} --factor gait.alpha=0.3,0.45,0.6 --factor gait.K_n=1,1.5,2
   --factor robot.link_length=0.08,0.1,0.12 --response energy_per_distance_J_per_m --goal smaller
   --set run.duration=1 --jobs 2)
+# A saturated Taguchi design (three 2-level factors on L4: no error DF): F and p
+# "not available"; the same with one factor pooled into the error (--pool).
+snakesim_report_test(report_taguchi_saturated study_report_test.mjs 600
+  --name taguchi_saturated -- taguchi ${SNAKESIM_REPORT_DEMO} --factor gait.alpha=0.3,0.6 --factor gait.K_n=1,2
+  --factor robot.link_length=0.08,0.12 --response energy_per_distance_J_per_m --goal smaller
+  --set run.duration=1 --jobs 2)
+snakesim_report_test(report_taguchi_pooled study_report_test.mjs 600
+  --name taguchi_pooled -- taguchi ${SNAKESIM_REPORT_DEMO} --factor gait.alpha=0.3,0.6 --factor gait.K_n=1,2
+  --factor robot.link_length=0.08,0.12 --response energy_per_distance_J_per_m --goal smaller
+  --set run.duration=1 --jobs 2 --pool robot.link_length)
 snakesim_report_test(report_search study_report_test.mjs 600
   --name search -- search ${SNAKESIM_REPORT_DEMO} --key gait.alpha --bracket 0.2,1.2 --tol 0.1
   --maximise forward_velocity_m_per_s --set run.duration=1)

@@ -1,7 +1,8 @@
 // The report of a Taguchi study (snakesim taguchi): main-effect plots (mean
 // S/N per level, one panel per factor, and the same for the raw response),
-// the ANOVA tables of the S/N and of the response with the pooled error
-// named, the optimum (predicted by the additive model against the
+// the ANOVA tables of the S/N and of the response with the error named (F
+// and p "not available" when the error has no DF, "pooled" for a pooled
+// factor), the optimum (predicted by the additive model against the
 // confirmation run, and run 1 as the baseline) and the table of runs.
 
 import {Plot} from './plot.js';
@@ -162,13 +163,19 @@ function buildMainEffects(root, plots, factors, effects, optimum, response) {
 
 function anovaPanel(analysis, title, rows, errorNote) {
   const head = el('tr', null, ['source', 'DF', 'SS', 'MS', 'F', 'p', 'contribution (%)'].map((h) => el('th', null, h)));
+  // F and p of a factor: "pooled" when pooled into the error, "not available" when the error has no DF
+  const fp = (r, v, digits) => {
+    const sum = r.source === 'error' || r.source === 'total';
+    if (sum || (typeof v === 'number' && Number.isFinite(v)) || v === 'inf') return numCell(v, digits);
+    return el('td', {class: 'num na'}, r.pooled === 1 ? 'pooled' : 'not available');
+  };
   const body = el('tbody', null, rows.map((r) => el('tr', {'data-source': String(r.source), class: r.source === 'error' || r.source === 'total' ? 'anova-sum' : null},
-    el('th', null, String(r.source)), numCell(r.df), numCell(r.ss), numCell(r.ms), numCell(r.f), numCell(r.p, 4),
-    numCell(r.contribution_percent, 4))));
+    el('th', null, r.pooled === 1 ? `${r.source} (pooled)` : String(r.source)), numCell(r.df), numCell(r.ss), numCell(r.ms), fp(r, r.f),
+    fp(r, r.p, 4), numCell(r.contribution_percent, 4))));
   return el('div', {class: 'panel anova', id: `anova-${analysis}`},
     el('h2', null, title),
     el('div', {class: 'table-scroll'}, el('table', {class: 'cases anova-table', id: `anova-${analysis}-table`}, el('thead', null, head), body)),
-    el('p', {class: 'anova-error', id: `anova-${analysis}-error`}, `Pooled error: ${errorNote || '(not stated)'}`));
+    el('p', {class: 'anova-error', id: `anova-${analysis}-error`}, `Error: ${errorNote || '(not stated)'}`));
 }
 
 function runsPanel(factors, runs, design, response) {

@@ -40,7 +40,7 @@ const close = (a, b, rel) => (Number.isFinite(a) && Number.isFinite(b) ? Math.ab
 const shown = (text) => {
   const t = String(text).trim().replace('\u2212', '-');
   if (t === '∞' || t === '-∞') return t === '∞' ? Infinity : -Infinity;
-  return t === '—' || t === '' ? NaN : Number(t);
+  return t === '—' || t === '' || t === 'not available' || t === 'pooled' ? NaN : Number(t);
 };
 const num = (s) => (s === '' || s === undefined ? NaN : s === 'inf' ? Infinity : s === '-inf' ? -Infinity : Number(s));
 const records = ({header, rows}) => rows.map((r) => Object.fromEntries(header.map((h, i) => [h, r[i]])));
@@ -80,9 +80,11 @@ async function checkTaguchi(page, out, c) {
       if (y.length !== want.length || y.some((v, i) => !close(v, want[i], PLOT_REL_TOL))) wrong.push(`${id}: y ${y} vs ${want}`);
       const xs = rows.map((r) => num(r.value));
       if (xs.every(Number.isFinite) && d.series[0].x.some((v, i) => !close(v, xs[i], PLOT_REL_TOL))) wrong.push(`${id}: x ${d.series[0].x} vs ${xs}`);
-      // the same means from design.csv (run levels and the per-run S/N / response)
+      // the same means from design.csv (run levels and the per-run S/N / response), each distinct case
+      // once (a run whose case_run is another run reuses that run's case)
+      const cases = design.filter((dr) => dr.case_run === dr.run);
       const again = rows.map((r) => {
-        const sel = design.filter((dr) => dr[`${f}_level`] === r.level).map((dr) => num(dr[designCol]));
+        const sel = cases.filter((dr) => dr[`${f}_level`] === r.level).map((dr) => num(dr[designCol]));
         return sel.reduce((a, b) => a + b, 0) / sel.length;
       });
       if (again.some((v, i) => !close(y[i], v, MEAN_REL_TOL))) wrong.push(`${id}: y ${y} vs design.csv means ${again}`);
@@ -112,12 +114,17 @@ async function checkTaguchi(page, out, c) {
       cols.forEach(([k, tol], j) => {
         if (!close(shown(g.cells[j]), num(w[k]), tol)) bad.push(`${w.source} ${k}: shown ${g.cells[j]}, anova.csv ${w[k]}`);
       });
+      // a factor without F or p says why, not a dash or a number
+      const factorRow = w.source !== 'error' && w.source !== 'total';
+      const why = w.pooled === '1' ? 'pooled' : 'not available';
+      for (const [k, j] of [['f', 3], ['p', 4]])
+        if (factorRow && (w[k] === 'nan' || w[k] === '') && g.cells[j].trim() !== why) bad.push(`${w.source} ${k}: shown ${g.cells[j]}, want ${why}`);
     });
     c.ok(bad.length === 0, `${opt.name}: ANOVA of the ${analysis === 'sn' ? 'S/N' : 'response'}: ${want.length} rows of DF, SS, MS, F, p, % as anova.csv`, bad.join('; '));
     const note = await page.textContent(`#anova-${analysis}-error`);
     c.ok(note.includes(optimum.anova_error[analysis]), `${opt.name}: the pooled error of the ${analysis} ANOVA is stated`, note);
   }
-  const hasF = anova.some((r) => r.f !== '');
+  const hasF = anova.some((r) => r.f !== '' && r.f !== 'nan');
   console.log(`  ${opt.name}: F and p ${hasF ? 'present' : 'absent (no error DF)'} in anova.csv`);
 
   // The optimum: levels, predicted and confirmed.

@@ -1,8 +1,8 @@
 #include "snakesim/studies/taguchi_study.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
@@ -300,7 +300,12 @@ TaguchiResult runTaguchi(const std::string& scenario_file, const TaguchiOptions&
   j["runs"] = n_runs;
   j["cases"] = n_cases;  // distinct parameter sets, each simulated once
   ojson assign = ojson::array();
-  for (int f = 0; f < n_f; ++f) assign.push_back({{"factor", factor_keys[f]}, {"column", res.columns[f] + 1}});
+  // a column with more levels than its factor holds it on dummy levels (design.csv gives each run's level)
+  for (int f = 0; f < n_f; ++f)
+    assign.push_back({{"factor", factor_keys[f]},
+                      {"column", res.columns[f] + 1},
+                      {"column_levels", res.array.levels[res.columns[f]]},
+                      {"dummy_levels", res.array.levels[res.columns[f]] != levels[f]}});
   j["columns"] = assign;
   j["response"] = options.response;
   j["goal"] = snGoalName(options.goal);

@@ -5,7 +5,7 @@
 namespace snakesim {
 
 void crba(const Model& model, Data& data) {
-  check(model, data);
+  checkDynamics(model, data);
   const int nb = model.nbody;
   for (int i = 0; i < nb; ++i) data.Ic[i] = model.inertia[i] + model.inertia_added[i];
   // children have larger indices, so Ic_i is complete when i is reached

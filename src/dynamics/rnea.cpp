@@ -7,7 +7,7 @@
 namespace snakesim {
 
 void rnea(const Model& model, Data& data, const Eigen::VectorXd& qacc, Eigen::VectorXd& tau) {
-  check(model, data);
+  checkDynamics(model, data);
   if (qacc.size() != model.nv || tau.size() != model.nv)
     throw std::invalid_argument("rnea: qacc and tau must have nv entries");
   const int nb = model.nbody;

@@ -29,12 +29,14 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
                    const RunOptions& options, const std::function<void(double)>& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunResult result;
+  // a Data of another system: refused before anything is written
+  system.check(data);
   auto integrator = makeIntegrator(integrator_params, system);
   const double t0 = data.time;
   const double t_end = t0 + options.duration;
-  // outputs at the initial state, which is the first accepted one (event memory)
-  system.forward(data);
-  if (system.firstBadQuantity(data).empty()) system.acceptStep(data);
+  // outputs at the initial state, which is the first accepted one (event
+  // memory): always recomputed, whatever data.stage says
+  prepareState(system, data, true);
   MetricsAccumulator metrics(system.sample(data), data.time,
                              options.forward ? *options.forward : system.initialForward(data), system.gaitPeriod());
   result.trajectory.columns = system.trajectoryColumns();
@@ -122,6 +124,9 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
   } else {
     result.completed = true;
   }
+  // the last step's outputs were made before its time was rounded onto an
+  // output time: a step() after the run recomputes them
+  data.stage.valid = false;
   metrics.setJointLimitEnergy(system.endStopEnergy(data));
   result.metrics = metrics.finish(data.time, system.sample(data), system.weight());
   result.evaluations = integrator->evaluations();

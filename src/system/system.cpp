@@ -58,8 +58,16 @@ Data System::makeData() const {
   return data;
 }
 
+void System::check(const Data& data) const {
+  if (std::string why = dataMismatch(model_, data); !why.empty())
+    throw std::invalid_argument("Data does not belong to this System: " + why);
+}
+
 void System::forward(Data& data) const {
   const Model& m = model_;
+#ifndef NDEBUG
+  check(data);  // the hot path: debug builds only
+#endif
   // position and velocity stages
   forwardKinematics(m, data);
   // force stage: environment wrenches and force-law state rates
@@ -78,6 +86,7 @@ void System::forward(Data& data) const {
 void System::setInitialState(Data& data, double t, const Vec3& base_pose, bool joints_on_reference,
                              bool base_from_momentum) const {
   const Model& m = model_;
+  check(data);
   data.time = t;
   data.q.setZero();
   data.v.setZero();
@@ -109,6 +118,9 @@ void System::setInitialState(Data& data, double t, const Vec3& base_pose, bool j
 
 void System::acceptStep(Data& data) const {
   const Model& m = model_;
+#ifndef NDEBUG
+  check(data);  // after every step: debug builds only
+#endif
   if (m.nmemory == 0) return;
   forwardKinematics(m, data);
   for (const auto& e : elements_) e->updateMemory(m, data);

@@ -2,6 +2,8 @@
 /// Data: state, inputs, stage outputs and workspace for one Model (MuJoCo
 /// mjData). Preallocated by the constructor; nothing in a step allocates.
 /// One Data per thread makes parallel sweeps safe.
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -68,6 +70,23 @@ struct Data {
   Eigen::VectorXd qacc_cmd;          ///< (nv) commanded accelerations (hybrid solve)
   Eigen::VectorXd tau_hybrid;        ///< (nv) generalised forces from the hybrid solve
 
+  // ---- stage -----------------------------------------------------------------
+  /// The state the stage outputs (qacc, act_dot, kinematics, ...) were made
+  /// current for by prepareState() (system/ode_system.hpp) or a step: time,
+  /// q (nv), v (nv), act (na), memory (nmemory), as MuJoCo's stage and
+  /// Drake's cache. A copy of the state, not a flag set by writers: the
+  /// state's arrays are written in place (integrators, NumPy views), and only
+  /// comparing with this copy catches every such write. Sized with the state;
+  /// nothing allocates when it is written.
+  struct Stage {
+    bool valid = false;  ///< false: never made current (a new Data) or invalidated
+    /// Who made it current, for a stepper that keeps state of its own
+    /// (0 = markStageCurrent; the Python module numbers the states its step() leaves).
+    std::uint64_t serial = 0;
+    double time = 0.0;
+    Eigen::VectorXd q, v, act, memory;
+  } stage;
+
   /// Sizes the act vectors (force-law and controller states) for a force
   /// element used on its own, outside a System. Never inside a step.
   void resizeAct(int na);
@@ -75,17 +94,41 @@ struct Data {
   void resizeMemory(int nmemory);
 };
 
-/// Throws std::invalid_argument naming the first array whose size does not
-/// match the model (Pinocchio's model.check(data)): state, inputs, body
-/// arrays and the joint reference (act belongs to the System, model.na).
-/// crba and rnea call it at entry; aba, abaHybrid and forwardKinematics, on
-/// the hot path, in debug builds only (SNAKESIM_DEBUG_CHECK).
+/// The first array of data whose size does not match the model, named with
+/// both sizes ("act has 32 entries, the model needs 0 (na)"), or "" when
+/// every one fits (Pinocchio's model.check(data)). Every model-sized array
+/// is compared: state (q, v, act, memory), inputs, stage outputs, body
+/// arrays, workspace, the joint references, M (empty or nv x nv) and the
+/// stage copy; with_states false leaves out act, act_dot, memory and their
+/// stage copies (the force elements' states, which a Data used with one
+/// element on its own sizes with resizeAct/resizeMemory). O(number of
+/// arrays); allocates nothing when everything fits.
+std::string dataMismatch(const Model& model, const Data& data, bool with_states = true);
+
+/// Throws std::invalid_argument "Data does not fit the model: " +
+/// dataMismatch(model, data) when an array does not fit. System's entry
+/// points (System::check) call it.
 void check(const Model& model, const Data& data);
+
+/// check() without the force elements' states (dataMismatch with_states
+/// false): what the dynamics algorithms read and write. crba and rnea call
+/// it at entry; aba, abaHybrid and forwardKinematics, on the hot path, in
+/// debug builds only (SNAKESIM_DEBUG_CHECK).
+void checkDynamics(const Model& model, const Data& data);
 
 #ifdef NDEBUG
 #define SNAKESIM_DEBUG_CHECK(model, data) ((void)0)
 #else
-#define SNAKESIM_DEBUG_CHECK(model, data) ::snakesim::check(model, data)
+#define SNAKESIM_DEBUG_CHECK(model, data) ::snakesim::checkDynamics(model, data)
 #endif
+
+/// Whether data.stage holds data's current state bit for bit (time, q, v,
+/// act, memory; NaN memory entries compare by their bits), i.e. whether the
+/// stage outputs are those of the state. O(nv + na + nmemory).
+bool stageCurrent(const Data& data);
+
+/// Records data's state in data.stage (valid): its stage outputs are now
+/// declared those of the state. Allocates nothing when the sizes match.
+void markStageCurrent(Data& data);
 
 }  // namespace snakesim

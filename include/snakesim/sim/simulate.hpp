@@ -43,7 +43,10 @@ inline std::vector<std::string> trajectoryColumns(const OdeSystem& system) { ret
 /// Simulates from `data` (initial state set by the caller). progress, if set,
 /// is called now and then with the fraction done. Divergence (NaN/Inf in the
 /// state) stops at once with result.completed = false and a message naming
-/// the time and the first bad quantity; the rows so far are kept.
+/// the time and the first bad quantity; the rows so far are kept. Throws
+/// std::invalid_argument for a Data of another system (system.check). The
+/// first step starts from prepareState(system, data, always = true), and
+/// data.stage is left invalid (a later step recomputes the outputs).
 RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& integrator,
                    const RunOptions& options, const std::function<void(double)>& progress = {});
 

@@ -39,6 +39,12 @@ class OdeSystem {
   virtual int na() const = 0;
   /// A Data sized for this system. Allocates: call outside steps.
   virtual Data makeData() const = 0;
+  /// Throws std::invalid_argument naming the first array of data whose size
+  /// does not fit this system, with both sizes (a Data of another system).
+  /// This default compares q, v, qacc (nv) and act, act_dot (na); System
+  /// compares every model-sized array (model/data.hpp check). O(number of
+  /// arrays); simulate() and the Python module call it at entry.
+  virtual void check(const Data& data) const;
   /// Right-hand side at data.time, q, v, act: writes data.qacc, data.act_dot
   /// and the stage outputs. Allocates nothing.
   virtual void forward(Data& data) const = 0;
@@ -71,5 +77,13 @@ class OdeSystem {
   /// Energy the joint end stops have taken so far (J), at data's state.
   virtual double endStopEnergy(const Data& /*data*/) const { return 0.0; }
 };
+
+/// Makes data's stage outputs (qacc, act_dot, kinematics, memory) those of
+/// its state exactly as simulate() does before its first step: forward(),
+/// then acceptStep() when the state is sound (the initial state is the first
+/// accepted one), then markStageCurrent(data). When the stage is already
+/// current (stageCurrent(data): nothing written since) it does nothing,
+/// unless `always`. Returns whether it recomputed. Allocates nothing.
+bool prepareState(const OdeSystem& system, Data& data, bool always = false);
 
 }  // namespace snakesim

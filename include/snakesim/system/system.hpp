@@ -57,6 +57,11 @@ class System final : public OdeSystem {
   int nv() const override { return model_.nv; }
   int na() const override { return model_.na; }
   Data makeData() const override;
+  /// Every model-sized array of data (act and memory included): throws
+  /// std::invalid_argument "Data does not belong to this System: act has 32
+  /// entries, the model needs 0 (na)" for a Data of another System.
+  void check(const Data& data) const override;
+  /// Debug builds check data first (check above); Release trusts the caller.
   void forward(Data& data) const override;
   /// With force-element memory (paper 000's entry faces): kinematics at the
   /// accepted state, then each element's updateMemory. Otherwise nothing.

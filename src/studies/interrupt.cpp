@@ -39,6 +39,20 @@ void installStudyInterruptHandlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+ScopedStudySigint::ScopedStudySigint() {
+  clearStudyInterrupt();
+  struct sigaction sa {};
+  sa.sa_handler = onStudySignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &sa, &previous_);
+}
+
+ScopedStudySigint::~ScopedStudySigint() {
+  sigaction(SIGINT, &previous_, nullptr);
+  clearStudyInterrupt();
+}
+
 int studyInterruptSignal() { return static_cast<int>(g_signal); }
 
 void requestStudyInterrupt(int signal_number) { g_signal = signal_number; }

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <limits>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -36,6 +37,7 @@
 #include "snakesim/metrics/metrics.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/sim/run_scenario.hpp"
+#include "snakesim/studies/interrupt.hpp"
 #include "snakesim/studies/search.hpp"
 #include "snakesim/studies/study_table.hpp"
 #include "snakesim/studies/sweep.hpp"
@@ -212,13 +214,175 @@ struct PySystem {
   std::unique_ptr<System> system;
   std::unique_ptr<Integrator> integrator;
   std::mutex integrator_mutex;  // step() with the GIL released
+  // The integrator's own state (an adaptive step size, SUNDIALS' history)
+  // belongs to the Data it last stepped: that Data's stage serial after the
+  // step (0: none yet, and a fresh integrator). Another Data, or one whose
+  // state was written since, starts a fresh integrator, as a new run would.
+  std::uint64_t stepped_serial = 0;
 };
 
+// Serial numbers of the states step() leaves (PySystem::stepped_serial).
+std::atomic<std::uint64_t> g_stage_serial{0};
+
+// Every model-sized array of a Data (model/data.hpp dataMismatch): ValueError
+// naming the array and both sizes.
 void checkData(const Model& model, const Data& data) {
-  if (data.q.size() != model.nv || static_cast<int>(data.X_world.size()) != model.nbody)
-    throw py::value_error("data: sized for another model (nv " + std::to_string(data.q.size()) + ", model nv " +
-                          std::to_string(model.nv) + ")");
+  if (const std::string why = dataMismatch(model, data); !why.empty())
+    throw py::value_error("data: Data does not fit the model: " + why);
 }
+
+void checkSystemData(const PySystem& s, const Data& data) {
+  if (const std::string why = dataMismatch(s.system->model(), data); !why.empty())
+    throw py::value_error("data: Data does not belong to this System: " + why);
+}
+
+// An engine function wrote stage outputs (qacc, kinematics, ...) that need
+// not be those of the state: the next step() recomputes them.
+void writtenByHand(Data& data) { data.stage.valid = false; }
+
+// ---- pickling -------------------------------------------------------------------
+//
+// Data and Result are pickled as one stream of doubles (sizes included, as
+// exact integers below 2^53) in the order visit() lists their members, so
+// that writing and reading cannot disagree: every array of a Data (state,
+// inputs, stage outputs, workspace, stage copy), every field of a Result.
+// The stream is the bytes of this build's doubles: pickles travel between
+// processes of one machine and build (multiprocessing), not between versions.
+
+struct StreamWriter {
+  std::vector<double> out;
+  void size(Eigen::Index n) { out.push_back(static_cast<double>(n)); }
+  void operator()(double& x) { out.push_back(x); }
+  void operator()(bool& x) { out.push_back(x ? 1.0 : 0.0); }
+  void operator()(int& x) { out.push_back(x); }
+  void operator()(long& x) { out.push_back(static_cast<double>(x)); }
+  void operator()(std::uint64_t& x) { out.push_back(static_cast<double>(x)); }
+  void operator()(std::optional<double>& x) {
+    out.push_back(x ? 1.0 : 0.0);
+    out.push_back(x ? *x : 0.0);
+  }
+  void operator()(std::optional<int>& x) {
+    out.push_back(x ? 1.0 : 0.0);
+    out.push_back(x ? *x : 0);
+  }
+  template <int R, int C, int O, int MR, int MC>
+  void operator()(Eigen::Matrix<double, R, C, O, MR, MC>& m) {
+    if constexpr (R == Eigen::Dynamic || C == Eigen::Dynamic) {
+      size(m.rows());
+      size(m.cols());
+    }
+    for (Eigen::Index i = 0; i < m.size(); ++i) out.push_back(m.data()[i]);
+  }
+  void operator()(Transform2& x) {
+    out.push_back(x.c);
+    out.push_back(x.s);
+    (*this)(x.r);
+  }
+  void operator()(char& x) { out.push_back(x); }
+  void operator()(std::vector<double>& v) {
+    size(static_cast<Eigen::Index>(v.size()));
+    out.insert(out.end(), v.begin(), v.end());
+  }
+  template <class T>
+  void operator()(std::vector<T>& v) {
+    size(static_cast<Eigen::Index>(v.size()));
+    for (auto& e : v) (*this)(e);
+  }
+};
+
+struct StreamReader {
+  const double* p;
+  const double* end;
+  double next() {
+    if (p == end) throw py::value_error("pickle: the state is shorter than this build's (another version?)");
+    return *p++;
+  }
+  Eigen::Index size() {
+    const double n = next();
+    // a count, and no more than the entries left (a column count of an empty vector is 1)
+    if (!(n >= 0.0 && n <= static_cast<double>(end - p) + 1.0 && n == std::floor(n)))
+      throw py::value_error("pickle: a size in the state is not a count (another version?)");
+    return static_cast<Eigen::Index>(n);
+  }
+  void operator()(double& x) { x = next(); }
+  void operator()(bool& x) { x = next() != 0.0; }
+  void operator()(int& x) { x = static_cast<int>(next()); }
+  void operator()(long& x) { x = static_cast<long>(next()); }
+  void operator()(std::uint64_t& x) { x = static_cast<std::uint64_t>(next()); }
+  void operator()(std::optional<double>& x) {
+    const bool has = next() != 0.0;
+    const double v = next();
+    x = has ? std::optional<double>(v) : std::nullopt;
+  }
+  void operator()(std::optional<int>& x) {
+    const bool has = next() != 0.0;
+    const int v = static_cast<int>(next());
+    x = has ? std::optional<int>(v) : std::nullopt;
+  }
+  template <int R, int C, int O, int MR, int MC>
+  void operator()(Eigen::Matrix<double, R, C, O, MR, MC>& m) {
+    if constexpr (R == Eigen::Dynamic || C == Eigen::Dynamic) {
+      const Eigen::Index rows = size(), cols = size();
+      m.resize(rows, cols);
+    }
+    for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = next();
+  }
+  void operator()(Transform2& x) {
+    x.c = next();
+    x.s = next();
+    (*this)(x.r);
+  }
+  void operator()(char& x) { x = static_cast<char>(next()); }
+  template <class T>
+  void operator()(std::vector<T>& v) {
+    v.resize(static_cast<size_t>(size()));
+    for (auto& e : v) (*this)(e);
+  }
+};
+
+// Every member of a Data, in one order (model/data.hpp).
+template <class IO>
+void visitData(IO& io, Data& d) {
+  io(d.time);
+  io(d.q), io(d.v), io(d.act), io(d.memory);
+  io(d.qfrc_actuator), io(d.qfrc_passive), io(d.f_ext);
+  io(d.X_parent), io(d.X_world), io(d.V), io(d.qacc), io(d.act_dot), io(d.M);
+  io(d.c), io(d.a), io(d.IA), io(d.pA), io(d.U), io(d.D_inv), io(d.u), io(d.f), io(d.Ic), io(d.prescribed);
+  for (JointReference* r : {&d.ref, &d.ref_ctl}) io(r->phi), io(r->phi_dot), io(r->phi_ddot), io(r->tau);
+  io(d.qacc_cmd), io(d.tau_hybrid);
+  io(d.stage.valid), io(d.stage.serial), io(d.stage.time);
+  io(d.stage.q), io(d.stage.v), io(d.stage.act), io(d.stage.memory);
+}
+
+// Every field of metrics/metrics.hpp's Metrics, in declaration order.
+template <class IO>
+void visitMetrics(IO& io, Metrics& m) {
+  io(m.duration_s), io(m.com_start_m), io(m.com_end_m), io(m.com_displacement_m), io(m.forward_direction);
+  io(m.forward_distance_m), io(m.average_speed_m_per_s), io(m.forward_velocity_m_per_s), io(m.energy_abs_J);
+  io(m.energy_net_J), io(m.average_power_W), io(m.average_power_cycles_W), io(m.power_last_cycle_W);
+  io(m.gait_cycles), io(m.energy_per_distance_J_per_m), io(m.energy_per_distance_printed_J_per_m);
+  io(m.energy_per_distance_net_J_per_m), io(m.cost_of_transport), io(m.mean_square_torque_N2m2);
+  io(m.mean_normal_slip_m_per_s), io(m.normal_slip_distance_m), io(m.locomotive_efficiency);
+  io(m.joint_limit_energy_J), io(m.self_intersection_events), io(m.self_intersection_time_s), io(m.climbed);
+  io(m.climb_time_s), io(m.stuck_time_s), io(m.climbing_speed_m_per_s);
+}
+
+py::bytes streamBytes(const std::vector<double>& v) {
+  return py::bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+}
+
+// The doubles of a pickled stream, checked to be whole doubles.
+std::vector<double> streamOf(const py::bytes& b) {
+  const std::string raw = b;
+  if (raw.size() % sizeof(double) != 0) throw py::value_error("pickle: the state is not a stream of doubles");
+  std::vector<double> v(raw.size() / sizeof(double));
+  if (!v.empty()) std::memcpy(v.data(), raw.data(), raw.size());
+  return v;
+}
+
+// "snakesim.Data 1" etc.: what a pickle holds, checked on load
+constexpr const char* kDataPickle = "snakesim.Data 1";
+constexpr const char* kResultPickle = "snakesim.Result 1";
 
 // ---- sweep ----------------------------------------------------------------------
 
@@ -272,6 +436,44 @@ py::dict sweepTable(const std::vector<GridAxis>& axes, const std::vector<std::ve
   return d;
 }
 
+// ---- Ctrl-C during a study ------------------------------------------------------
+
+// Runs a study (sweep, taguchi, search, optimise) with the GIL released. On
+// the main thread, with Python's own SIGINT handler in place, Ctrl-C asks the
+// study to stop as under the CLI (studies/interrupt.hpp: no new case starts,
+// cases in flight stop within 1 % of their run, a study folder is written as
+// a consistent, resumable table), and the call then raises KeyboardInterrupt
+// with the study's message. A Ctrl-C that comes as the study ends is given
+// back to Python (PyErr_SetInterrupt). A user's own SIGINT handler, or a
+// call from another thread, is left alone.
+template <class F>
+auto runStudy(F&& study) -> decltype(study()) {
+  py::module_ signal = py::module_::import("signal");
+  py::module_ threading = py::module_::import("threading");
+  const bool ours = threading.attr("current_thread")().is(threading.attr("main_thread")()) &&
+                    signal.attr("getsignal")(signal.attr("SIGINT")).is(signal.attr("default_int_handler"));
+  std::optional<std::string> stopped;
+  bool late_signal = false;
+  decltype(study()) res{};
+  {
+    std::optional<ScopedStudySigint> sigint;
+    if (ours) sigint.emplace();
+    py::gil_scoped_release release;
+    try {
+      res = study();
+    } catch (const StudyInterrupted& e) {
+      stopped = e.what();
+    }
+    late_signal = ours && !stopped && studyInterruptSignal() != 0;
+  }
+  if (stopped) {
+    PyErr_SetString(PyExc_KeyboardInterrupt, stopped->c_str());
+    throw py::error_already_set();
+  }
+  if (late_signal) PyErr_SetInterrupt();
+  return res;
+}
+
 // ---- taguchi, search, optimise ----------------------------------------------------
 
 FolderMode folderModeOf(const std::string& mode) {
@@ -313,8 +515,9 @@ py::dict searchOutcome(const SearchResult& r) {
 // CPython vectorcall functions: two positional arguments of exactly the
 // Model and Data types take the C++ pointers straight from the pybind11
 // instances; anything else (keywords, subclasses, wrong types, a Data of
-// another model) goes to the pybind11 binding (kept as _aba, _forward_kinematics),
-// which checks and raises as before. Nothing is copied or allocated either way.
+// another model: dataMismatch, every array) goes to the pybind11 binding (kept
+// as _aba, _forward_kinematics), which raises. Nothing is copied or allocated
+// either way.
 PyTypeObject* g_model_type = nullptr;
 PyTypeObject* g_data_type = nullptr;
 
@@ -336,8 +539,9 @@ PyObject* fastEngineCall(const FastEngineFunction& f, PyObject* const* args, Py_
   if (nargs == 2 && kwnames == nullptr) {
     const Model* mo = exactInstance<Model>(args[0], g_model_type);
     Data* d = exactInstance<Data>(args[1], g_data_type);
-    if (mo && d && d->q.size() == mo->nv && static_cast<int>(d->X_world.size()) == mo->nbody) {
+    if (mo && d && dataMismatch(*mo, *d).empty()) {
       f.call(*mo, *d);  // noexcept in practice: the sizes are checked, nothing allocates
+      writtenByHand(*d);
       Py_RETURN_NONE;
     }
   }
@@ -406,8 +610,37 @@ PYBIND11_MODULE(_snakesim, m) {
            "The resolved scenario as YAML text: every key with its value after defaults and overrides (numbers as "
            "shortest round-trip text). Loading it again gives the same scenario.")
       .def("describe", &describeScenario, "One line for people, as `snakesim run` prints it.")
+      // by content: two scenarios are equal when their resolved texts are (the file they came from aside)
+      .def(
+          "__eq__",
+          [](const Scenario& a, const py::object& b) -> py::object {
+            if (!py::isinstance<Scenario>(b)) return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+            return py::bool_(resolvedYaml(a) == resolvedYaml(b.cast<const Scenario&>()));
+          },
+          py::is_operator())
+      .def("__hash__", [](const Scenario& sc) { return py::hash(py::str(resolvedYaml(sc))); })
+      // pickled as its resolved text and file, read back by the one scenario reader
+      .def(py::pickle([](const Scenario& sc) { return py::make_tuple(resolvedYaml(sc), sc.file); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 2) throw py::value_error("pickle: a Scenario state is (text, file)");
+                        return parseScenario(t[0].cast<std::string>(), t[1].cast<std::string>(), {});
+                      }))
       .def("__repr__", [](const Scenario& s) { return "<snakesim.Scenario " + describeScenario(s) + ">"; });
 
+  m.def(
+      "_input_error",
+      [](const std::string& file, int line, const std::string& key, const std::string& problem) {
+        // an InputError made in Python (snakesim.search's bracket message), formatted as the C++ one
+        const InputError e(file, line, key, problem);
+        py::object inst = py::reinterpret_borrow<py::object>(g_input_error)(e.what());
+        inst.attr("file") = e.file();
+        inst.attr("line") = e.line();
+        inst.attr("key") = e.key();
+        inst.attr("problem") = e.problem();
+        return inst;
+      },
+      py::arg("file"), py::arg("line"), py::arg("key"), py::arg("problem"));
+  m.def("_format_number", &formatNumber, py::arg("value"), "shortest round-trip text of a number, as the files have it");
   m.def(
       "_load",
       [](const std::string& path, const py::dict& set) {
@@ -461,6 +694,29 @@ PYBIND11_MODULE(_snakesim, m) {
                              "right-hand side evaluations")
       .def_property_readonly("wall_time_s", [](const PyResult& r) { return r.r.wall_time_s; },
                              "wall time of the simulation loop (s)")
+      // pickled as its table and every field (the stream of doubles above), for multiprocessing
+      .def(py::pickle(
+          [](PyResult& r) {
+            StreamWriter w;
+            w(r.r.completed), w(r.r.failure_time), w(r.r.trajectory.values), visitMetrics(w, r.r.metrics);
+            w(r.r.steps), w(r.r.evaluations), w(r.r.rejected), w(r.r.wall_time_s);
+            return py::make_tuple(kResultPickle, r.scenario_name, r.r.failure, r.r.trajectory.columns,
+                                  streamBytes(w.out));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 5 || !py::isinstance<py::str>(t[0]) || t[0].cast<std::string>() != kResultPickle)
+              throw py::value_error(std::string("pickle: not a ") + kResultPickle + " state");
+            PyResult r;
+            r.scenario_name = t[1].cast<std::string>();
+            r.r.failure = t[2].cast<std::string>();
+            r.r.trajectory.columns = t[3].cast<std::vector<std::string>>();
+            const std::vector<double> v = streamOf(t[4].cast<py::bytes>());
+            StreamReader rd{v.data(), v.data() + v.size()};
+            rd(r.r.completed), rd(r.r.failure_time), rd(r.r.trajectory.values), visitMetrics(rd, r.r.metrics);
+            rd(r.r.steps), rd(r.r.evaluations), rd(r.r.rejected), rd(r.r.wall_time_s);
+            if (rd.p != rd.end) throw py::value_error("pickle: the Result state is longer than this build's");
+            return r;
+          }))
       .def("__repr__", [](const PyResult& r) {
         return "<snakesim.Result " + r.scenario_name + (r.r.completed ? " completed" : " STOPPED: " + r.r.failure) +
                ", " + std::to_string(r.r.trajectory.rows()) + " rows>";
@@ -483,15 +739,13 @@ PYBIND11_MODULE(_snakesim, m) {
         SweepResult res;
         if (py::isinstance<py::str>(scenario) || py::hasattr(scenario, "__fspath__")) {
           const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario));
-          py::gil_scoped_release release;
-          res = runSweep(path, opt);
+          res = runStudy([&] { return runSweep(path, opt); });
         } else {
           // a Scenario: its resolved YAML, each case made from it with the case's values
           const Scenario& sc = scenario.cast<const Scenario&>();
           const std::string text = resolvedYaml(sc);
           const std::string file = sc.file.empty() ? sc.name : sc.file;
-          py::gil_scoped_release release;
-          res = runSweepText(text, file, opt);
+          res = runStudy([&] { return runSweepText(text, file, opt); });
         }
         return sweepTable(axes, res.case_values, res.cases);
       },
@@ -515,11 +769,7 @@ PYBIND11_MODULE(_snakesim, m) {
         opt.out_dir = out;
         opt.jobs = jobs;
         opt.folder_mode = folderModeOf(mode);
-        TaguchiResult res;
-        {
-          py::gil_scoped_release release;
-          res = runTaguchi(path, opt);
-        }
+        const TaguchiResult res = runStudy([&] { return runTaguchi(path, opt); });
         py::dict d;
         d["analysed"] = res.analysed;
         d["analysis_note"] = res.analysis_note;
@@ -544,18 +794,9 @@ PYBIND11_MODULE(_snakesim, m) {
         o.bracket_lo = lo;
         o.bracket_hi = hi;
         o.tol = tol;
-        SearchResult res;
-        {
-          py::gil_scoped_release release;
-          res = runGoldenSectionSearch(path, o);
-        }
-        if (!res.bracketed)
-          // the CLI's message (exit 2 there): the files are written
-          throw InputError("--bracket", 0, "",
-                           formatNumber(lo) + "," + formatNumber(hi) + " does not bracket an interior " +
-                               (o.maximise ? "maximum" : "minimum") + " of " + o.metric +
-                               ": neither interior point beats both ends (the 4 evaluations are in " +
-                               (std::filesystem::path(out) / "runs.csv").string() + "); widen or move the bracket");
+        const SearchResult res = runStudy([&] { return runGoldenSectionSearch(path, o); });
+        // a bracket without an interior optimum: status["bracketed"] False, and
+        // snakesim.search raises InputError once it has read the evaluations back
         return searchOutcome(res);
       },
       py::arg("path"), py::arg("key"), py::arg("lo"), py::arg("hi"), py::arg("tol"), py::arg("maximise"),
@@ -573,11 +814,7 @@ PYBIND11_MODULE(_snakesim, m) {
         for (const auto& c : constraints) o.constraints.push_back(parseConstraint(c));
         o.budget = budget;
         o.seed = seed;
-        SearchResult res;
-        {
-          py::gil_scoped_release release;
-          res = runOptimisation(path, o);
-        }
+        const SearchResult res = runStudy([&] { return runOptimisation(path, o); });
         return searchOutcome(res);
       },
       py::arg("path"), py::arg("keys"), py::arg("method"), py::arg("constraints"), py::arg("budget"), py::arg("seed"),
@@ -637,7 +874,11 @@ PYBIND11_MODULE(_snakesim, m) {
 #define SNAKESIM_VEC(field, doc)                                                                        \
   .def_property(                                                                                        \
       #field, [](py::object self) { return vectorView(self.cast<Data&>().field, self); },               \
-      [](Data& d, const py::handle& a) { assignVector(d.field, a, #field); }, doc)
+      [](Data& d, const py::handle& a) {                                                                \
+        assignVector(d.field, a, #field);                                                               \
+        writtenByHand(d);                                                                               \
+      },                                                                                                \
+      doc)
       SNAKESIM_VEC(q, "(nv,) float64 view: x, y (m), heading of link 0 (rad), then joint angles (rad)")
       SNAKESIM_VEC(v, "(nv,) float64 view: rates of q (m/s, rad/s)")
       SNAKESIM_VEC(act, "(na,) float64 view: first-order states of force laws and controllers")
@@ -650,6 +891,30 @@ PYBIND11_MODULE(_snakesim, m) {
           "M", [](py::object self) { return matrixView(self.cast<Data&>().M, self); },
           "(nv, nv) float64 view (Fortran order) of the mass matrix (kg, kg m, kg m^2), written by crba()")
       .def_property_readonly("nv", [](const Data& d) { return d.q.size(); }, "number of dofs")
+      .def_property_readonly("na", [](const Data& d) { return d.act.size(); }, "number of entries of act")
+      .def_property_readonly("stage_current", [](const Data& d) { return stageCurrent(d); },
+                             "True when the stage outputs (qacc, act_dot, ...) are those of the state (time, q, v, "
+                             "act) as the last step() or initial_data() left them; False once any of these was "
+                             "written (then the next step() recomputes them first)")
+      // every array (model/data.hpp), so a copy or an unpickled Data is the same Data
+      .def("__copy__", [](const Data& d) { return Data(d); })
+      .def("__deepcopy__", [](const Data& d, const py::dict&) { return Data(d); }, py::arg("memo"))
+      .def(py::pickle(
+          [](Data& d) {
+            StreamWriter w;
+            visitData(w, d);
+            return py::make_tuple(kDataPickle, streamBytes(w.out));
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 2 || !py::isinstance<py::str>(t[0]) || t[0].cast<std::string>() != kDataPickle)
+              throw py::value_error(std::string("pickle: not a ") + kDataPickle + " state");
+            const std::vector<double> v = streamOf(t[1].cast<py::bytes>());
+            Data d(0, 0, 0);
+            StreamReader rd{v.data(), v.data() + v.size()};
+            visitData(rd, d);
+            if (rd.p != rd.end) throw py::value_error("pickle: the Data state is longer than this build's");
+            return d;
+          }))
       .def("__repr__", [](const Data& d) {
         return "<snakesim.Data nv " + std::to_string(d.q.size()) + ", na " + std::to_string(d.act.size()) +
                ", time " + std::to_string(d.time) + " s>";
@@ -677,38 +942,80 @@ PYBIND11_MODULE(_snakesim, m) {
                              "the columns run() records")
       .def("make_data", [](const PySystem& s) { return s.system->makeData(); },
            "A Data sized for this system (zeros, time 0).")
-      .def("initial_data", [](const PySystem& s) { return initialData(s.scenario, *s.system); },
-           "A Data in the scenario's initial state (initial.pose, initial.joints, initial.base_velocity) at t = 0.")
+      .def(
+          "initial_data",
+          [](const PySystem& s) {
+            Data d = initialData(s.scenario, *s.system);
+            // what simulate() starts from: forward(), then the first accepted step
+            prepareState(*s.system, d, true);
+            return d;
+          },
+          "The Data run() starts from: the scenario's initial state (initial.pose, initial.joints, "
+          "initial.base_velocity) at t = 0 with forward() evaluated and accepted there (event memory), so that step() "
+          "from it gives run()'s trajectory bit for bit.")
+      .def(
+          "check", [](const PySystem& s, const Data& d) { checkSystemData(s, d); }, py::arg("data"),
+          "Raises ValueError naming the first array of data whose size does not fit this System (a Data of another "
+          "System), with both sizes; returns None when every array fits. Every call that takes a Data checks it.")
       .def(
           "forward",
           [](const PySystem& s, Data& d) {
-            checkData(s.system->model(), d);
+            checkSystemData(s, d);
             s.system->forward(d);
+            writtenByHand(d);
           },
           py::arg("data"),
           "The right-hand side at data.time, q, v, act: kinematics, force elements, gait reference, controller, "
-          "accelerations. Writes data.qacc (m/s^2, rad/s^2), data.act_dot and the stage outputs; allocates nothing.")
+          "accelerations. Writes data.qacc (m/s^2, rad/s^2), data.act_dot and the stage outputs; allocates nothing. "
+          "The next step() makes the outputs current again itself (forward and the accepted step, as run()).")
       .def("__repr__", [](const PySystem& s) { return "<snakesim.System " + describeScenario(s.scenario) + ">"; });
 
   m.def(
       "step",
       [](PySystem& s, Data& d, double dt, int steps) {
-        checkData(s.system->model(), d);
+        checkSystemData(s, d);
+        if (s.scenario.water.control_oriented)
+          throw py::value_error(
+              "step: this System is the chain of a `model: control_oriented` scenario; run() simulates paper 001's "
+              "control-oriented model instead, which step() does not advance");
         if (!(dt > 0.0)) throw py::value_error("dt: expected a step > 0 (s), got " + std::to_string(dt));
         if (steps < 1) throw py::value_error("steps: expected an int >= 1, got " + std::to_string(steps));
         double taken = 0.0;
-        auto advance = [&] {
+        bool interrupted = false;
+        auto advance = [&](bool check_signals) {
           std::lock_guard<std::mutex> lock(s.integrator_mutex);
+          // a state written since its outputs were made (or a new Data): the
+          // outputs as simulate() makes them before its first step, and a fresh
+          // integrator (a new run from this state)
+          const bool fresh = prepareState(*s.system, d);
+          if (fresh || d.stage.serial != s.stepped_serial) s.integrator = makeIntegrator(s.scenario.integrator, *s.system);
+          auto last_check = std::chrono::steady_clock::now();
           for (int i = 0; i < steps; ++i) {
             taken += s.integrator->step(*s.system, d, dt);
             s.system->acceptStep(d);  // event updates (data.memory), as simulate() does
+            // Ctrl-C: looked at every 20 ms, after a whole step (the Data stays a consistent state)
+            if (check_signals && (i & 63) == 63 && i + 1 < steps &&
+                std::chrono::steady_clock::now() - last_check > std::chrono::milliseconds(20)) {
+              last_check = std::chrono::steady_clock::now();
+              py::gil_scoped_acquire acquire;
+              if (PyErr_CheckSignals() != 0) {
+                interrupted = true;
+                break;
+              }
+            }
           }
+          markStageCurrent(d);
+          d.stage.serial = ++g_stage_serial;
+          s.stepped_serial = d.stage.serial;
         };
         if (steps > 1) {
-          py::gil_scoped_release release;
-          advance();
+          {
+            py::gil_scoped_release release;
+            advance(true);
+          }
+          if (interrupted) throw py::error_already_set();  // KeyboardInterrupt, data at the last whole step
         } else {
-          advance();
+          advance(false);
         }
         return taken;
       },
@@ -716,7 +1023,12 @@ PYBIND11_MODULE(_snakesim, m) {
       "step(system, data, dt, steps=1) -> float\n\n"
       "Advances data by `steps` steps of at most dt (s) each with the scenario's integrator (integrator.method; the "
       "integrator of makeIntegrator, one per System). Returns the simulated time advanced (s). A fixed-step method "
-      "takes dt exactly. The GIL is released when steps > 1. Allocates nothing.");
+      "takes dt exactly. When the state (time, q, v, act) was written since the last step (or data is new, or its "
+      "outputs were overwritten by forward, aba, ...), it first makes the outputs those of the state as run() does "
+      "before its first step (forward and the accepted step) and starts the integrator afresh, so stepping by hand "
+      "from system.initial_data() gives run()'s states bit for bit. The GIL is released when steps > 1, and "
+      "Ctrl-C then stops it after the step in progress (KeyboardInterrupt; data holds the last whole step). "
+      "Allocates nothing unless it starts the integrator afresh.");
 
   static const char* const kFkDoc =
       "forward_kinematics(model, data)\n--\n\nPosition and velocity stage from data.q, data.v: body poses and "
@@ -732,6 +1044,7 @@ PYBIND11_MODULE(_snakesim, m) {
       [](const Model& mo, Data& d) {
         checkData(mo, d);
         forwardKinematics(mo, d);
+        writtenByHand(d);
       },
       py::arg("model"), py::arg("data"), kFkDoc);
   m.def(
@@ -739,6 +1052,7 @@ PYBIND11_MODULE(_snakesim, m) {
       [](const Model& mo, Data& d) {
         checkData(mo, d);
         aba(mo, d);
+        writtenByHand(d);
       },
       py::arg("model"), py::arg("data"), kAbaDoc);
   {
@@ -770,6 +1084,7 @@ PYBIND11_MODULE(_snakesim, m) {
         Eigen::VectorXd qa = Eigen::Map<const Eigen::VectorXd>(a.data(), mo.nv);
         Eigen::VectorXd tau(mo.nv);
         rnea(mo, d, qa, tau);
+        writtenByHand(d);
         py::array_t<double> out(mo.nv);
         std::copy(tau.data(), tau.data() + mo.nv, out.mutable_data());
         return out;
@@ -784,6 +1099,7 @@ PYBIND11_MODULE(_snakesim, m) {
         Data& d = data.cast<Data&>();
         checkData(mo, d);
         crba(mo, d);
+        writtenByHand(d);
         return matrixView(d.M, data);
       },
       py::arg("model"), py::arg("data"),
@@ -812,6 +1128,7 @@ PYBIND11_MODULE(_snakesim, m) {
         checkData(mo, d);
         const auto t0 = std::chrono::steady_clock::now();
         for (long i = 0; i < calls; ++i) aba(mo, d);
+        writtenByHand(d);
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / static_cast<double>(calls);
       },
       py::arg("model"), py::arg("data"), py::arg("calls"),

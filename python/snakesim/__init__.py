@@ -16,6 +16,7 @@ keys={...}, minimise=...). Scenario keys: keys().
 Units are SI throughout (m, s, kg, rad, N, N m, W, J).
 """
 import os as _os
+import re as _re
 
 from . import _yaml
 from ._snakesim import (  # noqa: F401  (the compiled part)
@@ -143,13 +144,20 @@ def sweep(scenario, grid, set=None, jobs=0):
     array, every metric of results.csv (float64 arrays, SI units in the
     names, NaN where a case did not complete), "failure": object array of
     str}: one entry per case, all of shape (cases,). pandas.DataFrame(result)
-    makes the table.
+    makes the table. Ctrl-C stops it within about a case (no new case
+    starts, cases in flight stop): KeyboardInterrupt.
     """
     if not isinstance(grid, dict) or not grid:
         raise TypeError("grid: expected a non-empty dict of dotted key -> list of values or 'start:stop:step'")
     if not isinstance(jobs, int) or isinstance(jobs, bool):
         raise TypeError(f"jobs: expected an int >= 0 (0 = all cores), got {type(jobs).__name__}")
-    return _snakesim._sweep(scenario, grid, _set_dict(set), jobs)
+    try:
+        return _snakesim._sweep(scenario, grid, _set_dict(set), jobs)
+    except KeyboardInterrupt as e:
+        # the study's message speaks of --resume; this sweep keeps no folder to resume
+        m = _re.search(r"(\d+ of \d+ cases finished)", str(e))
+        raise KeyboardInterrupt(f"sweep interrupted (Ctrl-C): {m.group(1) if m else 'stopped'}; snakesim.sweep keeps "
+                                f"no folder, so there is nothing to resume (`snakesim sweep --out DIR` keeps one)") from None
 
 
 def keys():

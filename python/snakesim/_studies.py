@@ -117,18 +117,45 @@ def _collect(folder, tables, jsons, status):
     return out
 
 
-def _in_folder(out, call, tables, jsons):
-    """Runs call(folder) in `out` or a temporary folder; returns the tables read back."""
+_FINISHED = re.compile(r"(\d+) of (\d+) cases finished")
+
+
+def _interrupted_in_temporary(e, folder, tables, jsons):
+    """The KeyboardInterrupt of a study that ran in a temporary folder: the
+    message of the study without the folder's path (it is removed), with the
+    tables of the finished cases on .tables."""
+    m = _FINISHED.search(str(e))
+    done = f"{m.group(1)} of {m.group(2)} cases finished" if m else "stopped"
+    err = KeyboardInterrupt(f"interrupted (Ctrl-C): {done}, in a temporary folder that is now removed (their tables "
+                            f"are on this exception's .tables); give out=FOLDER to keep a study that resume=True "
+                            f"can finish")
+    err.tables = _collect(folder, tables, jsons, {}) if os.path.isdir(folder) else StudyTables()
+    return err
+
+
+def _in_folder(out, call, tables, jsons, check=None):
+    """Runs call(folder) in `out` or a temporary folder; returns the tables
+    read back. check(result, folder_kept), if given, may raise for a study
+    that ran but failed (the tables read back are on result)."""
     if out is not None:
         folder = os.fspath(out)
         status = call(folder)
         res = _collect(folder, tables, jsons, status)
         res.folder = folder
+        if check:
+            check(res, True)
         return res
     with tempfile.TemporaryDirectory(prefix="snakesim-study-") as tmp:
         folder = os.path.join(tmp, "study")
-        status = call(folder)
-        return _collect(folder, tables, jsons, status)
+        try:
+            status = call(folder)
+        except KeyboardInterrupt as e:
+            # the message names the folder, removed on the way out: say so instead
+            raise _interrupted_in_temporary(e, folder, tables, jsons) from None
+        res = _collect(folder, tables, jsons, status)
+        if check:
+            check(res, False)
+        return res
 
 
 def _levels_text(key, levels):
@@ -210,7 +237,9 @@ def search(scenario, key, bracket, maximise=None, minimise=None, tol=1e-3, set=N
     runnable scenario) and "status" ({"evaluations", "best" (0-based row of
     the best case, -1 if none completed), "resumed", "bracketed",
     "stop_reason"}). A bracket whose interior points do not beat both ends
-    raises InputError naming --bracket, as the CLI does (exit 2 there).
+    raises InputError naming --bracket, as the CLI does (exit 2 there);
+    its .tables holds the StudyTables of the evaluations made (the runs.csv
+    of `out`, which stays, or of the temporary folder, which is removed).
     """
     path = _path(scenario)
     try:
@@ -219,8 +248,24 @@ def search(scenario, key, bracket, maximise=None, minimise=None, tol=1e-3, set=N
         raise TypeError(f"bracket: expected two numbers (a, b), got {bracket!r}") from None
     mx, mn = _direction(maximise, minimise)
     mode = _mode(resume, force)
+
+    def bracketed(res, kept):
+        # the CLI's message (exit 2 there), naming runs.csv only where it stays
+        if res["status"]["bracketed"]:
+            return
+        n = res["status"]["evaluations"]
+        where = (f"the {n} evaluations are in {os.path.join(res.folder, 'runs.csv')}" if kept else
+                 f"the {n} evaluations are in this exception's .tables['runs']")
+        err = _snakesim._input_error(
+            "--bracket", 0, "",
+            f"{_snakesim._format_number(lo)},{_snakesim._format_number(hi)} does not bracket an interior "
+            f"{'maximum' if mx else 'minimum'} of {mx or mn}: neither interior point beats both ends ({where}); "
+            f"widen or move the bracket")
+        err.tables = res
+        raise err
+
     return _in_folder(out, lambda d: _snakesim._search(path, str(key), lo, hi, float(tol), mx, mn, _set(set), d, mode),
-                      ["runs"], ["search"])
+                      ["runs"], ["search"], check=bracketed)
 
 
 def optimise(scenario, keys, maximise=None, minimise=None, method="bobyqa", constraints=None, budget=100, seed=1,

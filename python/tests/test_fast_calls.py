@@ -38,9 +38,10 @@ def test_fast_and_checked_paths_agree(system):
 def test_errors_still_raised(system, demo_path):
     model = system.model
     other = snakesim.System(snakesim.load(demo_path, set={"robot.links": 5}))
-    with pytest.raises(ValueError, match="data: sized for another model"):
+    sizes = rf"data: Data does not fit the model: q has {other.model.nv} entries, the model needs {model.nv} \(nv\)"
+    with pytest.raises(ValueError, match=sizes):
         snakesim.aba(model, other.initial_data())
-    with pytest.raises(ValueError, match="data: sized for another model"):
+    with pytest.raises(ValueError, match=sizes):
         snakesim.forward_kinematics(model, other.initial_data())
     with pytest.raises(TypeError, match="aba"):
         snakesim.aba(model)

@@ -867,7 +867,9 @@ PYBIND11_MODULE(_snakesim, m) {
   py::class_<Data>(m, "Data",
                    "State, inputs, stage outputs and workspace for one Model. Array attributes are NumPy views of the "
                    "Data's memory (no copy): writing data.q[3] = 0.1 changes the state; assigning data.q = array "
-                   "copies into it after checking dtype float64 and shape.")
+                   "copies into it after checking dtype float64 and shape. A Data keeps a copy of the state its "
+                   "outputs were made for, so step() sees any write to the state (stage_current). Pickles and "
+                   "copies with every array.")
       .def(py::init([](const Model& mo) { return Data(mo); }), py::arg("model"),
            "A Data sized for the model (all zeros, time 0). System.initial_data() puts it in the scenario's initial state.")
       .def_readwrite("time", &Data::time, "simulated time (s)")

@@ -14,6 +14,7 @@
 // that stops, fails the test (update the list, docs/water.md and the ledger
 // together).
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -53,18 +54,27 @@ struct Point {
   double power_last;    // eq 28 over the last whole cycle
 };
 
-Point runCase(const Model001& m, const std::vector<std::string>& sets) {
+// A case whose initial state is refused (scenario/initial_check: the body
+// starts inside itself) has no point: nullopt, and `refused` says why.
+std::optional<Point> runCase(const Model001& m, const std::vector<std::string>& sets, std::string* refused) {
   std::vector<Override> ov;
   for (const auto& s : m.sets) ov.push_back(parseOverride(s));
   for (const auto& s : sets) ov.push_back(parseOverride(s));
   const Scenario sc = loadScenario(std::string(SNAKESIM_SOURCE_DIR) + "/experiments/" + m.file, ov);
   const auto sys = buildSystem(sc);
-  Data d = initialData(sc, *sys);
-  const RunResult r = runScenario(sc, *sys, d);
+  std::optional<Data> d;
+  try {
+    d.emplace(initialData(sc, *sys));
+  } catch (const InputError& e) {
+    EXPECT_NE(e.problem().find("cross"), std::string::npos) << e.what();
+    *refused = "starts inside itself";
+    return std::nullopt;
+  }
+  const RunResult r = runScenario(sc, *sys, *d);
   EXPECT_TRUE(r.completed) << m.name << ": " << r.failure;
   EXPECT_TRUE(r.metrics.average_power_cycles_W.has_value() && r.metrics.power_last_cycle_W.has_value());
-  return {r.metrics.average_speed_m_per_s, r.metrics.average_power_cycles_W.value_or(NAN),
-          r.metrics.power_last_cycle_W.value_or(NAN)};
+  return Point{r.metrics.average_speed_m_per_s, r.metrics.average_power_cycles_W.value_or(NAN),
+               r.metrics.power_last_cycle_W.value_or(NAN)};
 }
 
 std::vector<double> grid(double first_deg, double last_deg, double step_deg) {
@@ -106,7 +116,15 @@ std::set<std::string> failures(const char* key, const std::vector<double>& value
         for (double x : values) {
           std::vector<std::string> sets = {std::string("gait.pattern=") + gait, fmt::format("{}={}", key, x)};
           if (n > 0) sets.push_back(fmt::format("robot.links={}", n));
-          const Point p = runCase(m, sets);
+          std::string refused;
+          const std::optional<Point> pt = runCase(m, sets, &refused);
+          const std::string label = fmt::format("{} N{} {}", m.name, n > 0 ? n : 9, gait);
+          // a refused case is named, and the claims are read on the others
+          if (!pt) {
+            out.insert(fmt::format("{}: refused at {} = {:.0f} deg ({})", label, key, x / kDeg, refused));
+            continue;
+          }
+          const Point& p = *pt;
           s.x.push_back(x);
           s.v.push_back(p.velocity);
           s.p_cycles.push_back(p.power_cycles);
@@ -213,7 +231,15 @@ TEST(Proposition001, DeltaSweep) {
   // (and lateral undulation N = 10 under l = link_length / 2); power rises
   // again from 70 to 80 deg (robot-like: 80 to 90) for lateral undulation of
   // the complex model with N = 10, 20.
+  // Lateral undulation at N = 20 and delta 10 deg starts coiled through
+  // itself (the joints sum to about 340 deg of turning): refused
+  // (scenario/initial_check), so the complex model's peak at 20 deg is now
+  // the grid's first point and no longer interior.
   const std::set<std::string> expected = {
+      "co_half N20 lateral_undulation: refused at gait.delta = 10 deg (starts inside itself)",
+      "co_link N20 lateral_undulation: refused at gait.delta = 10 deg (starts inside itself)",
+      "complex N20 lateral_undulation: refused at gait.delta = 10 deg (starts inside itself)",
+      "complex N20 lateral_undulation: interior maximum of v in delta",
       "co_half N10 lateral_undulation: interior maximum of v in delta",
       "co_half N20 eel_like: interior maximum of v in delta",
       "co_half N20 lateral_undulation: interior maximum of v in delta",

@@ -143,9 +143,10 @@ TEST(SweepValidation, ACombinationThatDoesNotValidateIsAFailedCase) {
   const fs::path dir = scratch("lazy_combination");
   const fs::path file = writeScenario(dir, kTiny);
   SweepOptions opt;
-  // checked up front: (0.05, 1e-4), (0.00015, 1e-4), (0.05, 2e-4); the
-  // fourth case has dt = 2e-4 s longer than the 1.5e-4 s run
-  opt.grid = {parseGrid("run.duration=[0.05, 0.00015]"), parseGrid("integrator.dt=[1.0e-4, 2.0e-4]")};
+  // checked up front: (0.05, 1e-4), (0.0001, 1e-4), (0.05, 2e-4); the
+  // fourth case has dt = 2e-4 s longer than the 1e-4 s run (durations are
+  // whole numbers of steps: a fixed step is never cut)
+  opt.grid = {parseGrid("run.duration=[0.05, 0.0001]"), parseGrid("integrator.dt=[1.0e-4, 2.0e-4]")};
   opt.out_dir = (dir / "out").string();
   const SweepResult res = runSweep(file.string(), opt);
   ASSERT_EQ(res.cases.size(), 4u);

@@ -123,6 +123,7 @@ class Reader final : public Archive {
 
   void integer(const std::string& key, int& value, int min, int max, const KeyInfo&) override {
     known(key);
+    src_.integers[sub(key)] = fmt::format("integer {}..{}", min, max);
     const YAML::Node n = get(key);
     if (n.IsDefined()) {
       double d = 0.0;

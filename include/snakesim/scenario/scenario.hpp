@@ -67,6 +67,9 @@ struct KeySource {
   std::string file;
   std::vector<Override> overrides;
   std::map<std::string, int> lines;  ///< key path -> 1-based line in the file
+  /// key path -> "integer MIN..MAX" for every key the schema read as an
+  /// integer (Archive::integer): the searches refuse these keys
+  std::map<std::string, std::string> integers;
   [[noreturn]] void fail(const std::string& key_path, const std::string& what) const;
   bool given(const std::string& key_path) const;
 };

@@ -104,6 +104,18 @@ def test_progress_callback_and_gil_released(demo_path):
     assert ticks[0] >= MIN_TICK_SHARE * elapsed * 1000.0
 
 
+@pytest.mark.parametrize("duration", [0.3, 1, 0.777])
+def test_progress_callback_ends_with_exactly_one(demo_path, duration):
+    # issue 18 item 9: the last call of a completed run is 1.0, not 0.99 (a
+    # sum of hundredths overshoots 1 and missed the end), once, after the
+    # others, increasing
+    seen = []
+    res = snakesim.run(snakesim.load(demo_path, set={"run.duration": duration}), progress=seen.append)
+    assert res.completed
+    assert seen[-1] == 1.0 and seen.count(1.0) == 1
+    assert seen == sorted(seen) and 0.0 < seen[0] <= 0.011 and len(seen) <= 100
+
+
 def test_progress_callback_exception_stops_run(demo_path):
     sc = snakesim.load(demo_path, set={"run.duration": 1})
 

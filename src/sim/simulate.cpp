@@ -94,9 +94,11 @@ RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& 
       checkSelf();
       while (out_dt > 0.0 && t0 + k_out * out_dt <= data.time + eps) ++k_out;
     }
-    if (progress && (data.time - t0) / options.duration >= next_progress) {
-      progress((data.time - t0) / options.duration);
-      next_progress += 0.01;
+    // the fraction done about every 1 %, and exactly 1 at the end (a sum of hundredths is not)
+    if (progress && (at_end || (data.time - t0) / options.duration >= next_progress)) {
+      const double f = at_end ? 1.0 : (data.time - t0) / options.duration;
+      progress(f);
+      next_progress = (std::floor(100.0 * f + 1e-6) + 1.0) / 100.0;  // the next whole percent (0.29 is 28.999... %)
     }
   }
   if (!bad.empty()) {

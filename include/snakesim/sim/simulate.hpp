@@ -41,7 +41,8 @@ struct RunResult {
 inline std::vector<std::string> trajectoryColumns(const OdeSystem& system) { return system.trajectoryColumns(); }
 
 /// Simulates from `data` (initial state set by the caller). progress, if set,
-/// is called now and then with the fraction done. Divergence (NaN/Inf in the
+/// is called about every 1 % of the run with the fraction done, the last time
+/// with exactly 1.0 when the run completes. Divergence (NaN/Inf in the
 /// state) stops at once with result.completed = false and a message naming
 /// the time and the first bad quantity; the rows so far are kept.
 RunResult simulate(const OdeSystem& system, Data& data, const IntegratorParams& integrator,

@@ -1,6 +1,7 @@
 #include "snakesim/io/report.hpp"
 
 #include "snakesim/io/writers.hpp"
+#include "snakesim/studies/study_table.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -20,6 +21,7 @@
 #include <system_error>
 #include <vector>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 namespace snakesim {
@@ -835,12 +837,44 @@ struct StudyFolder {
   }
 };
 
+// A study that has not written its table yet: why, from its status as it
+// stands (a "running" study whose process is gone reads interrupted).
+[[noreturn]] void throwNoTable(const fs::path& table, const json& study) {
+  const StudyStatus st = studyStatus(study);
+  const json id = study.is_object() ? study.value("identity", json::object()) : json::object();
+  const std::string kind = id.is_object() ? id.value("kind", "study") : "study";
+  if (st.status == "interrupted")
+    throw std::runtime_error(fmt::format(
+        "report: {} not found: the {} study was interrupted ({}) before it wrote it; run the same command with "
+        "--resume to finish it (journal.csv keeps the cases that finished)",
+        table.string(), kind, st.why.empty() ? "study.json says interrupted" : st.why));
+  if (st.status == "running")
+    throw std::runtime_error(fmt::format("report: {} not found: the {} study is running ({}); it writes the table when "
+                                         "it ends",
+                                         table.string(), kind, st.why));
+  throw std::runtime_error("report: " + table.string() + " not found");
+}
+
+// The study's status as it stands, in the page's data (study.status), with a note when it differs from the file's.
+void currentStatus(json& study, std::vector<std::string>& notes) {
+  if (!study.is_object()) return;
+  const StudyStatus st = studyStatus(study);
+  const std::string written = study.value("status", "");
+  study["status"] = st.status;
+  if (st.status != written)
+    notes.push_back(fmt::format("study.json says {}, but the study was {}: {}; run the same command with --resume to "
+                                "finish it",
+                                written, st.status, st.why));
+  else if (st.status == "running")
+    notes.push_back(fmt::format("the study is still running ({}): these tables are from an earlier run", st.why));
+}
+
 StudyFolder readStudyFolder(const std::string& dir) {
   StudyFolder f{fs::path(dir), fs::path(dir) / "runs.csv", nullptr};
   const fs::path study_path = f.root / "study.json";
   if (!fs::exists(study_path)) throw std::runtime_error("report: " + study_path.string() + " not found");
-  if (!fs::exists(f.runs_path)) throw std::runtime_error("report: " + f.runs_path.string() + " not found");
   f.study = readJson(study_path);
+  if (!fs::exists(f.runs_path)) throwNoTable(f.runs_path, f.study);
   return f;
 }
 
@@ -850,8 +884,9 @@ void writeTaguchiReport(const std::string& dir) {
   const StudyFolder folder = readStudyFolder(dir);
   const fs::path& root = folder.root;
   const fs::path& runs_path = folder.runs_path;
-  const json& study = folder.study;
+  json study = folder.study;
   std::vector<std::string> notes;
+  currentStatus(study, notes);
   const std::string no_analysis = "no analysis (the study stopped or a run did not complete)";
   json design = optionalTable(root, "design.csv", "no design", notes);
   json anova = optionalTable(root, "anova.csv", no_analysis, notes);
@@ -875,10 +910,11 @@ void writeSearchReport(const std::string& dir) {
   const StudyFolder folder = readStudyFolder(dir);
   const fs::path& root = folder.root;
   const fs::path& runs_path = folder.runs_path;
-  const json& study = folder.study;
+  json study = folder.study;
   const std::string kind = studyKind(root);
   const std::string summary_name = kind == "optimise" ? "optimise.json" : "search.json";
   std::vector<std::string> notes;
+  currentStatus(study, notes);
   json summary = nullptr;
   if (fs::exists(root / summary_name)) summary = readJson(root / summary_name);
   else notes.push_back(summary_name + " not found: the study stopped before writing it");
@@ -902,6 +938,8 @@ void writeReport(const std::string& dir) {
   const std::string kind = studyKind(root);
   if (kind == "taguchi") return writeTaguchiReport(dir);
   if (kind == "search" || kind == "optimise") return writeSearchReport(dir);
+  // a sweep that stopped before it wrote its tables
+  if (kind == "sweep") throwNoTable(root / (has_results ? "sweep.json" : "results.csv"), readJson(root / "study.json"));
   if (has_results) throw std::runtime_error("report: " + (root / "sweep.json").string() + " not found (results.csv is there: a sweep without its sweep.json)");
   if (has_sweep) throw std::runtime_error("report: " + (root / "results.csv").string() + " not found (sweep.json is there: a sweep without its results.csv)");
   throw std::runtime_error("report: " + dir +

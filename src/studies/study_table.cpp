@@ -1,10 +1,14 @@
 #include "snakesim/studies/study_table.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -59,6 +63,105 @@ void writeAllSync(int fd, const std::string& text, const std::string& path) {
   if (::fsync(fd) != 0) throw std::runtime_error(fmt::format("cannot sync {}: {}", path, std::strerror(errno)));
 }
 
+// A plain scalar that is a finite number (a quoted one is text).
+bool yamlNumber(const YAML::Node& n, double& v) {
+  if (!n.IsScalar() || n.Tag() == "!") return false;
+  const std::string& t = n.Scalar();
+  if (t.empty()) return false;
+  char* end = nullptr;
+  v = std::strtod(t.c_str(), &end);
+  return end == t.c_str() + t.size() && std::isfinite(v);
+}
+
+// Two YAML values are the same setting: numbers by value (12 and 12.0),
+// lists and maps entry by entry, other scalars as text.
+bool sameYaml(const YAML::Node& a, const YAML::Node& b) {
+  if (a.Type() != b.Type()) return false;
+  if (a.IsScalar()) {
+    double x = 0.0, y = 0.0;
+    const bool nx = yamlNumber(a, x), ny = yamlNumber(b, y);
+    if (nx || ny) return nx && ny && x == y;
+    return a.Scalar() == b.Scalar() && a.Tag() == b.Tag();
+  }
+  if (a.IsSequence()) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (!sameYaml(a[i], b[i])) return false;
+    return true;
+  }
+  if (a.IsMap()) {
+    if (a.size() != b.size()) return false;
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      if (!it->first.IsScalar()) return false;
+      const YAML::Node other = b[it->first.Scalar()];
+      if (!other.IsDefined() || !sameYaml(it->second, other)) return false;
+    }
+    return true;
+  }
+  return true;  // both null
+}
+
+// Two stored parameters are the same setting: texts (--set values, grid and
+// factor values) read as YAML and compared by value, arrays and objects
+// entry by entry, numbers by value.
+bool sameSetting(const ojson& a, const ojson& b) {
+  if (a.is_string() && b.is_string()) {
+    if (a == b) return true;
+    try {
+      return sameYaml(YAML::Load(a.get<std::string>()), YAML::Load(b.get<std::string>()));
+    } catch (const YAML::Exception&) {
+      return false;
+    }
+  }
+  if (a.is_array() && b.is_array()) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (!sameSetting(a[i], b[i])) return false;
+    return true;
+  }
+  if (a.is_object() && b.is_object()) {
+    if (a.size() != b.size()) return false;
+    for (const auto& [key, value] : a.items())
+      if (!b.contains(key) || !sameSetting(value, b[key])) return false;
+    return true;
+  }
+  return a == b;  // numbers (12 == 12.0), booleans, null
+}
+
+// This machine's name ("" when it has none).
+std::string hostName() {
+  char name[HOST_NAME_MAX + 1] = {};
+  if (::gethostname(name, sizeof name) != 0) return "";
+  name[HOST_NAME_MAX] = '\0';
+  return name;
+}
+
+// The kernel's id of this boot ("" when unknown): a pid from before a reboot names no process.
+std::string bootId() {
+  std::ifstream in("/proc/sys/kernel/random/boot_id");
+  std::string id;
+  std::getline(in, id);
+  return id;
+}
+
+// When process `pid` started, in clock ticks after boot (field 22 of
+// /proc/PID/stat); -1 when it cannot be read.
+long long processStartTicks(long pid) {
+  std::ifstream in(fmt::format("/proc/{}/stat", pid));
+  std::string text;
+  std::getline(in, text);
+  // the name in parentheses may hold spaces: count the fields after its ')'
+  const size_t close = text.rfind(')');
+  if (close == std::string::npos) return -1;
+  std::istringstream fields(text.substr(close + 1));
+  std::string f;
+  for (int i = 3; i <= 22; ++i)
+    if (!(fields >> f)) return -1;
+  char* end = nullptr;
+  const long long ticks = std::strtoll(f.c_str(), &end, 10);
+  return *end == '\0' ? ticks : -1;
+}
+
 // The first part of two identities that differs, for the --resume message.
 std::string firstDifference(const ojson& was, const ojson& now) {
   if (was.value("kind", "") != now.value("kind", ""))
@@ -69,14 +172,79 @@ std::string firstDifference(const ojson& was, const ojson& now) {
   const ojson& pw = was.contains("parameters") ? was["parameters"] : ojson::object();
   const ojson& pn = now["parameters"];
   for (const auto& [key, value] : pn.items())
-    if (!pw.contains(key) || pw[key] != value)
+    if (!pw.contains(key) || !sameSetting(pw[key], value))
       return fmt::format("{} differs (was {}, now {})", key, pw.contains(key) ? pw[key].dump() : "absent", value.dump());
   for (const auto& [key, value] : pw.items())
     if (!pn.contains(key)) return fmt::format("{} differs (was {}, now absent)", key, value.dump());
   return "";
 }
 
+// The study a used folder holds, for the messages: "a sweep study, interrupted: ...".
+std::string heldStudy(const ojson& study) {
+  const StudyStatus st = studyStatus(study);
+  const ojson id = study.is_object() ? study.value("identity", ojson::object()) : ojson::object();
+  std::string text = fmt::format("a {} study, {}", id.is_object() ? id.value("kind", "?") : "?", st.status);
+  if (!st.why.empty()) text += ": " + st.why;
+  return text;
+}
+
 }  // namespace
+
+ojson currentProcessJson() {
+  return ojson{{"pid", static_cast<long>(::getpid())},
+               {"host", hostName()},
+               {"boot_id", bootId()},
+               {"start_ticks", processStartTicks(static_cast<long>(::getpid()))}};
+}
+
+StudyStatus studyStatus(const ojson& study) {
+  StudyStatus st;
+  st.status = study.is_object() && study.contains("status") && study["status"].is_string()
+                  ? study["status"].get<std::string>()
+                  : "unknown";
+  if (st.status != "running") return st;
+  const ojson proc = study.value("process", ojson());
+  if (!proc.is_object() || !proc.contains("pid") || !proc["pid"].is_number_integer()) {
+    st.why = "study.json names no process (an older snakesim wrote it), so whether it still runs cannot be checked";
+    return st;
+  }
+  const long pid = proc["pid"].get<long>();
+  const std::string host = proc.value("host", "");
+  const std::string where = fmt::format("its process {} on host {}", pid, host.empty() ? "?" : host);
+  if (host.empty() || host != hostName()) {
+    st.why = fmt::format("{}, which cannot be checked from host {}", where, hostName());
+    return st;
+  }
+  const std::string boot = proc.value("boot_id", "");
+  if (!boot.empty() && !bootId().empty() && boot != bootId()) {
+    st.status = "interrupted";
+    st.why = where + " is gone (the machine has restarted since)";
+    return st;
+  }
+  // this very process: it is asking, so it no longer runs that study (a
+  // study left running by an error, resumed in the same Python session)
+  if (pid == static_cast<long>(::getpid()) && proc.value("start_ticks", -1LL) == processStartTicks(pid)) {
+    st.status = "interrupted";
+    st.why = where + " (this process) no longer runs it";
+    return st;
+  }
+  if (pid <= 0 || (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)) {
+    st.status = "interrupted";
+    st.why = where + " is gone";
+    return st;
+  }
+  // the pid is alive: the same process only if it started when study.json says
+  const long long ticks = proc.value("start_ticks", -1LL);
+  const long long now = processStartTicks(pid);
+  if (ticks >= 0 && now >= 0 && ticks != now) {
+    st.status = "interrupted";
+    st.why = where + " is gone (that pid is another process now)";
+    return st;
+  }
+  st.alive = true;
+  st.why = where + " is still running";
+  return st;
+}
 
 ojson identityJson(const StudyIdentity& identity) {
   ojson j = ojson::object();
@@ -135,9 +303,28 @@ StudyTable::StudyTable(const std::string& dir, const std::string& table_name, co
   const std::string header_line = joinCsv(journal_header);
   const fs::path journal_path = d / kJournal;
 
+  // the study the folder holds, as it stands now (null when there is none or it cannot be read)
+  ojson held;
+  if (used && fs::exists(d / kStudyJson)) {
+    try {
+      held = ojson::parse(readFileText((d / kStudyJson).string()));
+    } catch (const nlohmann::json::exception&) {
+      held = ojson();
+    }
+  }
   if (used && mode == FolderMode::Fresh)
     throw InputError("--out", 0, dir,
-                     "is a used output folder; give --resume to continue the study there or --force to start over");
+                     fmt::format("is a used output folder{}; give --resume to continue the study there or --force to "
+                                 "start over",
+                                 held.is_object() ? " (" + heldStudy(held) + ")" : ""));
+  // a study whose process still runs here is not taken over (two writers of one journal)
+  if (used && mode != FolderMode::Fresh && held.is_object()) {
+    const StudyStatus st = studyStatus(held);
+    if (st.alive)
+      throw InputError(mode == FolderMode::Resume ? "--resume" : "--force", 0, dir,
+                       fmt::format("holds a study that is still running ({}); wait for it to end or stop it first",
+                                   st.why));
+  }
   size_t keep_bytes = 0;  // the journal's complete lines, when resuming
   if (used && mode == FolderMode::Resume) {
     if (!fs::exists(d / kStudyJson))
@@ -253,6 +440,8 @@ void StudyTable::writeStudyJson(const std::string& status, const ojson& extra) {
   j["identity"] = identity_json_;
   j["table"] = table_name_;
   j["finished_cases"] = rows_.size();
+  // while it runs: the process, so that a reader can tell a killed study (studyStatus)
+  if (status == "running") j["process"] = currentProcessJson();
   for (const auto& [key, value] : extra.items()) j[key] = value;
   writeFileAtomic(path(kStudyJson), j.dump(2) + "\n");
 }

@@ -131,6 +131,147 @@ TEST(StudyFolder, AFileAsTheFolderIsBadInput) {
   EXPECT_THROW(StudyTable((dir / "f").string(), "results.csv", {"case"}, identity("a"), FolderMode::Fresh), InputError);
 }
 
+// issue 18 item 8: --resume compares the stored settings by value: numbers
+// parsed (12 == 12.0, 1e1 == 10), lists entry by entry ([1,2] == [1.0,2.0]);
+// a real difference is still refused.
+StudyIdentity withSet(const std::string& key, const std::string& value) {
+  return StudyIdentity{"search", "s.yaml", "name: x\n",
+                       nlohmann::ordered_json{{"overrides", {{{"key", key}, {"value", value}}}}, {"tol", 0.001}}};
+}
+
+TEST(StudyFolder, ResumeComparesSettingsByValue) {
+  const fs::path dir = scratch("by_value");
+  const std::vector<std::string> cols = {"evaluation", "x"};
+  const std::string out = (dir / "out").string();
+  // run.duration: "12" then the same value written otherwise
+  { StudyTable t(out, "runs.csv", cols, withSet("run.duration", "12"), FolderMode::Fresh); }
+  for (const char* same : {"12.0", "12", "1.2e1", " 12 "})
+    EXPECT_NO_THROW(StudyTable(out, "runs.csv", cols, withSet("run.duration", same), FolderMode::Resume)) << same;
+  for (const char* other : {"12.5", "13", "twelve", "[12]", "\"12\""}) {
+    try {
+      StudyTable t(out, "runs.csv", cols, withSet("run.duration", other), FolderMode::Resume);
+      ADD_FAILURE() << "resumed with run.duration=" << other;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("holds another study: overrides differs"), std::string::npos) << e.what();
+    }
+  }
+  // lists: [1,2] is [1.0, 2.0]; a list of another length or value is not
+  fs::remove_all(out);
+  { StudyTable t(out, "runs.csv", cols, withSet("initial.pose", "[1,2,0]"), FolderMode::Fresh); }
+  EXPECT_NO_THROW(StudyTable(out, "runs.csv", cols, withSet("initial.pose", "[1.0, 2.0, 0.0]"), FolderMode::Resume));
+  EXPECT_NO_THROW(StudyTable(out, "runs.csv", cols, withSet("initial.pose", "[1, 2.00, 0]"), FolderMode::Resume));
+  EXPECT_THROW(StudyTable(out, "runs.csv", cols, withSet("initial.pose", "[1, 2]"), FolderMode::Resume), InputError);
+  EXPECT_THROW(StudyTable(out, "runs.csv", cols, withSet("initial.pose", "[1, 2.5, 0]"), FolderMode::Resume), InputError);
+  // a number stored as JSON (the bracket, tol) compares by value too
+  StudyIdentity tol = withSet("initial.pose", "[1,2,0]");
+  tol.parameters["tol"] = 1e-3;
+  EXPECT_NO_THROW(StudyTable(out, "runs.csv", cols, tol, FolderMode::Resume));
+  tol.parameters["tol"] = 2e-3;
+  EXPECT_THROW(StudyTable(out, "runs.csv", cols, tol, FolderMode::Resume), InputError);
+}
+
+// issue 18 item 8: a study.json left "running" by a process that is gone
+// reads "interrupted"; one whose process still runs here is not taken over.
+nlohmann::ordered_json readStudy(const fs::path& dir) {
+  return nlohmann::ordered_json::parse(slurp(dir / "study.json"));
+}
+
+// A pid that named a process a moment ago and names none now (reaped).
+pid_t deadPid() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return pid;
+}
+
+TEST(StudyFolder, ARunningStudyWhoseProcessIsGoneReadsInterrupted) {
+  const fs::path dir = scratch("running");
+  const std::vector<std::string> cols = {"case", "x"};
+  const fs::path out = dir / "out";
+  // a child opens the study and stays alive until killed
+  int ready[2];
+  ASSERT_EQ(pipe(ready), 0);
+  const pid_t child = fork();
+  if (child == 0) {
+    {
+      StudyTable t(out.string(), "results.csv", cols, identity("a"), FolderMode::Fresh);
+      t.append(0, {"0", "1"}, 0.1);
+    }
+    if (write(ready[1], "x", 1) != 1) _exit(1);
+    pause();
+    _exit(0);
+  }
+  char c = 0;
+  ASSERT_EQ(read(ready[0], &c, 1), 1);
+  close(ready[0]);
+  close(ready[1]);
+  // running, and its process is alive: status running, no --resume or --force
+  const auto study = readStudy(out);
+  EXPECT_EQ(study["status"], "running");
+  EXPECT_EQ(study["process"]["pid"].get<long>(), static_cast<long>(child));
+  StudyStatus st = studyStatus(study);
+  EXPECT_EQ(st.status, "running");
+  EXPECT_TRUE(st.alive);
+  for (const FolderMode mode : {FolderMode::Resume, FolderMode::Force}) {
+    try {
+      StudyTable t(out.string(), "results.csv", cols, identity("a"), mode);
+      ADD_FAILURE() << "took over a running study";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("holds a study that is still running (its process " + std::to_string(child)),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // killed: interrupted, in the used-folder message too, and --resume goes on
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  st = studyStatus(readStudy(out));
+  EXPECT_EQ(st.status, "interrupted");
+  EXPECT_FALSE(st.alive);
+  EXPECT_NE(st.why.find("its process " + std::to_string(child) + " on host "), std::string::npos) << st.why;
+  EXPECT_NE(st.why.find(" is gone"), std::string::npos) << st.why;
+  try {
+    StudyTable t(out.string(), "results.csv", cols, identity("a"), FolderMode::Fresh);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a used output folder (a sweep study, interrupted: its process"),
+              std::string::npos)
+        << e.what();
+  }
+  {
+    StudyTable t(out.string(), "results.csv", cols, identity("a"), FolderMode::Resume);
+    EXPECT_EQ(t.resumedCount(), 1);
+  }
+  // the pid alive but another process (another start time): interrupted
+  auto other = readStudy(out);
+  other["process"]["pid"] = static_cast<long>(getppid());
+  other["process"]["start_ticks"] = 1;
+  EXPECT_EQ(studyStatus(other).status, "interrupted");
+  EXPECT_NE(studyStatus(other).why.find("another process"), std::string::npos);
+  // the pid dead: interrupted; another boot: interrupted
+  auto dead = readStudy(out);
+  dead["process"]["pid"] = static_cast<long>(deadPid());
+  EXPECT_EQ(studyStatus(dead).status, "interrupted");
+  auto reboot = readStudy(out);
+  reboot["process"]["boot_id"] = "not-this-boot";
+  EXPECT_EQ(studyStatus(reboot).status, "interrupted");
+  // another host cannot be checked: running, and it says so
+  auto elsewhere = readStudy(out);
+  elsewhere["process"]["host"] = "not-this-host.example";
+  EXPECT_EQ(studyStatus(elsewhere).status, "running");
+  EXPECT_FALSE(studyStatus(elsewhere).alive);
+  EXPECT_NE(studyStatus(elsewhere).why.find("cannot be checked"), std::string::npos);
+  // a finished study is finished, with no process recorded
+  {
+    StudyTable t(out.string(), "results.csv", cols, identity("a"), FolderMode::Resume);
+    t.writeTable("finished");
+  }
+  EXPECT_FALSE(readStudy(out).contains("process"));
+  EXPECT_EQ(studyStatus(readStudy(out)).status, "finished");
+}
+
 // ---- the program, killed and resumed --------------------------------------------------
 
 // 16 links, 2 s at 1e-4: about 0.15 s a case

@@ -340,7 +340,14 @@ SearchOptions searchOptions(const SearchArgs& a, const std::vector<std::string>&
 void printBest(const SearchResult& res, const std::vector<std::string>& keys, const SearchOptions& o,
                const std::string& out, const std::string& summary) {
   const int m = metricIndex(o.metric, "--maximise");
-  fmt::print("{} evaluations ({} read back by --resume): {}\n", res.cases.size(), res.resumed, res.stop_reason);
+  fmt::print("{} evaluations ({} read back by --resume, {} failed): {}\n", res.cases.size(), res.resumed, res.failed,
+             res.stop_reason);
+  // a best among failures is not a best of the whole box: say how many failed
+  if (res.failed > 0)
+    fmt::print(stderr, "snakesim: warning: {} of {} evaluations did not complete (the failure column of {}){}\n",
+               res.failed, res.cases.size(), (std::filesystem::path(out) / "runs.csv").string(),
+               res.best >= 0 ? fmt::format("; the best is the best of the {} that did", res.cases.size() - res.failed)
+                             : std::string());
   if (res.best < 0) {
     fmt::print("no evaluation completed{}\n", o.constraints.empty() ? "" : " within the constraints");
     return;

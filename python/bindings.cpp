@@ -300,6 +300,7 @@ py::dict searchOutcome(const SearchResult& r) {
   d["evaluations"] = r.cases.size();
   d["best"] = r.best;
   d["resumed"] = r.resumed;
+  d["failed"] = r.failed;
   d["bracketed"] = r.bracketed;
   d["stop_reason"] = r.stop_reason;
   return d;

@@ -208,9 +208,12 @@ def search(scenario, key, bracket, maximise=None, minimise=None, tol=1e-3, set=N
     numbered from 1, the key's value, completed, every metric, failure),
     "search" (search.json), "best_yaml" (best.yaml: the best case as a
     runnable scenario) and "status" ({"evaluations", "best" (0-based row of
-    the best case, -1 if none completed), "resumed", "bracketed",
-    "stop_reason"}). A bracket whose interior points do not beat both ends
-    raises InputError naming --bracket, as the CLI does (exit 2 there).
+    the best case, -1 if none completed), "resumed", "failed" (evaluations
+    that did not complete), "bracketed", "stop_reason"}). A bracket whose
+    interior points do not beat both ends raises InputError naming
+    --bracket, as the CLI does (exit 2 there). A key the schema reads as an
+    integer (robot.links) raises InputError before anything runs: the
+    search picks fractional points.
     """
     path = _path(scenario)
     try:
@@ -240,7 +243,8 @@ def optimise(scenario, keys, maximise=None, minimise=None, method="bobyqa", cons
     Returns StudyTables with "runs" (runs.csv: one row per evaluation, the
     keys' values, completed, every metric, failure), "optimise"
     (optimise.json), "best_yaml" (best.yaml) and "status" ({"evaluations",
-    "best", "resumed", "stop_reason"}).
+    "best", "resumed", "failed", "stop_reason"}). Integer keys raise
+    InputError before anything runs, as for search.
     """
     path = _path(scenario)
     if not isinstance(keys, dict) or not keys:

@@ -1,4 +1,6 @@
-"""snakesim.sweep and snakesim.keys."""
+"""snakesim.sweep and snakesim.keys; integer keys refused by snakesim.search and optimise."""
+import subprocess
+
 import numpy as np
 import pytest
 
@@ -53,3 +55,32 @@ def test_keys():
     by_key = {r["key"]: r for r in rows}
     assert set(rows[0]) == {"key", "when", "type", "unit", "default", "meaning", "source"}
     assert "gait.alpha" in by_key and by_key["integrator.dt"]["unit"] == "s"
+
+
+@pytest.mark.parametrize("which", ["search", "optimise"])
+def test_integer_keys_are_refused_before_anything_runs(cli, demo_path, tmp_path, which):
+    # issue 18 item 6: robot.links is an integer in the schema; the searches
+    # pick fractional points, so they refuse it up front with the CLI's message
+    d = str(demo_path)
+    if which == "search":
+        call = lambda out: snakesim.search(d, key="robot.links", bracket=(4, 12), maximise="forward_velocity_m_per_s",
+                                           out=out)
+        args = ["search", d, "--key", "robot.links", "--bracket", "4,12", "--maximise", "forward_velocity_m_per_s"]
+        searcher = "golden-section search"
+    else:
+        call = lambda out: snakesim.optimise(d, keys={"gait.alpha": (0.3, 0.7), "robot.links": (4, 12)},
+                                             maximise="forward_velocity_m_per_s", budget=6, out=out)
+        args = ["optimise", d, "--key", "gait.alpha=0.3:0.7", "--key", "robot.links=4:12",
+                "--maximise", "forward_velocity_m_per_s", "--budget", "6"]
+        searcher = "bobyqa (NLopt)"
+    p = subprocess.run([cli, *args, "--out", str(tmp_path / "cli")], capture_output=True, text=True)
+    assert p.returncode == 2, p.stderr
+    want = p.stderr.strip().splitlines()[-1][len("snakesim: error: "):]
+    with pytest.raises(ValueError) as info:
+        call(str(tmp_path / "py"))
+    assert isinstance(info.value, snakesim.InputError)
+    assert str(info.value) == want
+    assert str(info.value).startswith(f"--key: robot.links: is an integer key (schema type integer 2..100000): "
+                                      f"{searcher} searches a continuous interval")
+    assert info.value.file == "--key" and info.value.key == "robot.links"
+    assert not (tmp_path / "cli").exists() and not (tmp_path / "py").exists()

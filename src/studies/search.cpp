@@ -150,6 +150,21 @@ void checkKeysAt(const std::string& file, const std::string& text, const std::ve
   }
 }
 
+// Refuses a key the schema reads as an integer: `searcher` (golden-section
+// search, an NLopt method) picks points of a continuous interval, so every
+// fractional point would fail as a case. Checked before any case runs.
+void refuseIntegerKeys(const Scenario& sc, const std::vector<std::string>& keys, const std::string& searcher) {
+  for (const auto& key : keys) {
+    const auto it = sc.source.integers.find(key);
+    if (it == sc.source.integers.end()) continue;
+    throw InputError("--key", 0, key,
+                     fmt::format("is an integer key (schema type {}): {} searches a continuous interval, so its "
+                                 "fractional points are not values of this key; sweep it instead (snakesim sweep "
+                                 "--grid {}=[...])",
+                                 it->second, searcher, key));
+  }
+}
+
 std::unique_ptr<StudyTable> openTable(const SearchOptions& o, const std::string& kind, const std::string& file,
                                       const std::string& text, const std::vector<std::string>& keys, ojson params,
                                       const std::string& summary_name) {
@@ -171,9 +186,7 @@ void writeSearchFiles(StudyTable& table, const std::string& summary_name, ojson 
   table.writeTable(interrupted ? "interrupted" : "finished", ojson{{"evaluations", res.cases.size()}});
   summary["evaluations"] = res.cases.size();
   summary["resumed"] = res.resumed;
-  int failed = 0;
-  for (const auto& c : res.cases) failed += c.completed ? 0 : 1;
-  summary["failed"] = failed;
+  summary["failed"] = res.failed;
   summary["stop_reason"] = res.stop_reason;
   if (res.best >= 0) {
     ojson best = ojson::object();
@@ -394,7 +407,7 @@ SearchResult runGoldenSectionSearch(const std::string& file, const SearchOptions
   if (!(o.tol > 0.0) || !(o.tol < o.bracket_hi - o.bracket_lo))
     throw InputError("--tol", 0, "", fmt::format("{} must be above 0 and below the bracket's width", formatNumber(o.tol)));
   const std::string text = readFileText(file);
-  loadScenario(file, o.overrides);
+  refuseIntegerKeys(loadScenario(file, o.overrides), {o.key}, "golden-section search");
   checkKeysAt(file, text, o.overrides, {KeyBounds{o.key, o.bracket_lo, o.bracket_hi}});
   // a golden-section search is sequential: under MPI rank 0 runs it alone
   if (distributedRank() != 0) return SearchResult{};
@@ -423,6 +436,7 @@ SearchResult runGoldenSectionSearch(const std::string& file, const SearchOptions
   res.points = eval.points();
   res.resumed = eval.resumed();
   res.best = bestCase(res.cases, metric, o.maximise, {});
+  for (const auto& c : res.cases) res.failed += c.completed ? 0 : 1;
   if (table) {
     ojson summary = ojson::object();
     summary["snakesim_version"] = snakesimVersion();
@@ -450,7 +464,11 @@ SearchResult runOptimisation(const std::string& file, const SearchOptions& o) {
     throw InputError("--constraint", 0, "",
                      fmt::format("method {} takes no constraints; use --method cobyla or isres", optimiseMethodName(o.method)));
   const std::string text = readFileText(file);
-  loadScenario(file, o.overrides);
+  {
+    std::vector<std::string> names;
+    for (const auto& k : o.keys) names.push_back(k.key);
+    refuseIntegerKeys(loadScenario(file, o.overrides), names, fmt::format("{} (NLopt)", optimiseMethodName(o.method)));
+  }
   checkKeysAt(file, text, o.overrides, o.keys);
   // NLopt evaluates one point at a time: under MPI rank 0 runs the search alone
   if (distributedRank() != 0) return SearchResult{};
@@ -506,6 +524,7 @@ SearchResult runOptimisation(const std::string& file, const SearchOptions& o) {
   res.points = eval.points();
   res.resumed = eval.resumed();
   res.best = bestCase(res.cases, metric, o.maximise, o.constraints);
+  for (const auto& c : res.cases) res.failed += c.completed ? 0 : 1;
   if (table) {
     ojson summary = ojson::object();
     summary["snakesim_version"] = snakesimVersion();

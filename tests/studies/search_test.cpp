@@ -238,6 +238,40 @@ TEST(ScenarioSearch, BadInputIsRefusedBeforeAnythingRuns) {
   expectBad([&] { runGoldenSectionSearch(file, g); }, "--bracket: 1,0.5 is not an interval", out);
 }
 
+// issue 18 item 6: an integer key (robot.links, schema type integer
+// 2..100000) is refused by both searches before any case runs, naming the
+// key, its type and why; nothing is written.
+TEST(ScenarioSearch, IntegerKeysAreRefusedBeforeAnyCase) {
+  const fs::path dir = scratch("integer");
+  std::ofstream(dir / "s.yaml") << kShort;
+  const std::string file = (dir / "s.yaml").string();
+  const fs::path out = dir / "out";
+  SearchOptions g;
+  g.key = "robot.links";
+  g.bracket_lo = 4;
+  g.bracket_hi = 12;
+  g.metric = "forward_velocity_m_per_s";
+  g.out_dir = out.string();
+  expectBad([&] { runGoldenSectionSearch(file, g); },
+            "--key: robot.links: is an integer key (schema type integer 2..100000): golden-section search searches a "
+            "continuous interval",
+            out);
+  SearchOptions o;
+  o.keys = {parseKeyBounds("gait.alpha=0.1:1.5"), parseKeyBounds("robot.links=4:12")};
+  o.metric = "forward_velocity_m_per_s";
+  o.budget = 6;
+  o.out_dir = out.string();
+  expectBad([&] { runOptimisation(file, o); },
+            "--key: robot.links: is an integer key (schema type integer 2..100000): bobyqa (NLopt) searches a "
+            "continuous interval",
+            out);
+  // a real key beside it is still searched
+  o.keys = {parseKeyBounds("gait.alpha=0.1:1.5")};
+  o.budget = 3;
+  const SearchResult res = runOptimisation(file, o);
+  ASSERT_EQ(static_cast<int>(res.cases.size()), 3);
+  for (const auto& c : res.cases) EXPECT_TRUE(c.completed) << c.failure;
+}
 
 // paper 000's gain study (issue 12 item 4): a stair run that does not get
 // over the stair has no climbing speed (NaN), so a search on it never picks

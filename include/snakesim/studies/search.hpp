@@ -109,17 +109,21 @@ struct SearchResult {
   std::vector<CaseResult> cases;            ///< (evaluations)
   int best = -1;                            ///< index of the best feasible completed case, -1 if none
   int resumed = 0;
+  int failed = 0;                           ///< evaluations that did not complete
   bool bracketed = true;                    ///< golden-section: see GoldenSectionResult
   std::string stop_reason;
 };
 
 /// Golden-section search on options.key over [bracket_lo, bracket_hi].
-/// Checks the input first (throws InputError: nothing run or written).
+/// Checks the input first (throws InputError: nothing run or written); a
+/// key the schema reads as an integer is refused (the search picks
+/// fractional points).
 /// Writes DIR/runs.csv, DIR/search.json and DIR/best.yaml.
 SearchResult runGoldenSectionSearch(const std::string& scenario_file, const SearchOptions& options);
 
 /// An NLopt method over options.keys. Checks the input first (throws
-/// InputError). Writes DIR/runs.csv, DIR/optimise.json and DIR/best.yaml.
+/// InputError; integer keys are refused, as by the golden-section search).
+/// Writes DIR/runs.csv, DIR/optimise.json and DIR/best.yaml.
 SearchResult runOptimisation(const std::string& scenario_file, const SearchOptions& options);
 
 }  // namespace snakesim

@@ -1,6 +1,7 @@
-// The study commands of the snakesim program (issue 18 item 6): integer
-// keys refused by search and optimise before anything runs, and the count
-// of failed evaluations.
+// The study commands of the snakesim program (issue 18 items 6, 8): integer
+// keys refused by search and optimise before anything runs, --resume
+// comparing settings by value and reading a study whose process is gone as
+// interrupted.
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -90,6 +91,95 @@ TEST(CliIntegerKeys, OptimiseSaysHowManyEvaluationsFailed) {
   EXPECT_NE(r.err.find(fmt::format("snakesim: warning: {} of {} evaluations did not complete", failed, evaluations)),
             std::string::npos)
       << r.err;
+}
+
+// ---- item 8: resume by value, a killed study reads interrupted -------------------
+
+TEST(CliResume, SettingsAreComparedByValue) {
+  const fs::path dir = scratch();
+  writeFile(dir / "s.yaml", kShort);
+  const std::string search = "search s.yaml --key gait.alpha --bracket 0.2,1.2 --tol 0.1 --maximise "
+                             "forward_velocity_m_per_s --out out ";
+  ASSERT_EQ(runCli(dir, search + "--set run.duration=0.1 --set 'initial.pose=[0,0,0]'").code, kExitOk);
+  // the same values written otherwise: the same study, every evaluation read back
+  const CliResult same = runCli(dir, search + "--set run.duration=0.10 --set 'initial.pose=[0.0, 0.0, 0.0]' --resume");
+  EXPECT_EQ(same.code, kExitOk) << same.err;
+  const auto j = nlohmann::json::parse(slurp(dir / "out" / "search.json"));
+  EXPECT_EQ(j["resumed"], j["evaluations"]);
+  // another value is another study
+  const CliResult other = runCli(dir, search + "--set run.duration=0.2 --set 'initial.pose=[0,0,0]' --resume");
+  EXPECT_EQ(other.code, kExitBadInput);
+  EXPECT_NE(other.err.find("holds another study: overrides differs"), std::string::npos) << other.err;
+}
+
+// Starts `snakesim ARGS` in `cwd` with stdout and stderr to files there; returns its pid.
+pid_t startCli(const fs::path& cwd, const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (chdir(cwd.c_str()) != 0) _exit(127);
+    if (!std::freopen("child.out", "w", stdout) || !std::freopen("child.err", "w", stderr)) _exit(127);
+    std::vector<char*> argv = {const_cast<char*>(SNAKESIM_BINARY)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(SNAKESIM_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+TEST(CliResume, AKilledStudyReadsInterruptedInTheMessagesAndTheReport) {
+  const fs::path dir = scratch();
+  // 0.5 s a case or so: the search is killed while it runs
+  writeFile(dir / "s.yaml", "name: slow\nrobot: {links: 12}\ngait: {type: serpenoid, alpha: 0.3, speed: 0.2}\n"
+                            "integrator: {method: rk4, dt: 1.0e-4}\nrun: {duration: 3}\noutput: {rate: 10}\n");
+  const pid_t pid = startCli(dir, {"search", "s.yaml", "--key", "gait.alpha", "--bracket", "0.2,0.6", "--tol", "1e-6",
+                                   "--maximise", "forward_velocity_m_per_s", "--out", "out"});
+  // wait for the study to start (study.json written), then kill it
+  for (int i = 0; i < 600 && !fs::exists(dir / "out" / "study.json"); ++i) usleep(10000);
+  ASSERT_TRUE(fs::exists(dir / "out" / "study.json"));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const auto study = nlohmann::json::parse(slurp(dir / "out" / "study.json"));
+  ASSERT_EQ(study["status"], "running");  // as the killed process left it
+  const std::string gone = fmt::format("interrupted: its process {} on host ", pid);
+  // the used-folder message names it interrupted
+  const CliResult fresh = runCli(dir, "search s.yaml --key gait.alpha --bracket 0.2,0.6 --tol 1e-6 --maximise "
+                                      "forward_velocity_m_per_s --out out");
+  EXPECT_EQ(fresh.code, kExitBadInput);
+  EXPECT_NE(fresh.err.find("is a used output folder (a search study, " + gone), std::string::npos) << fresh.err;
+  // the report says it was interrupted (runs.csv is written when a study ends)
+  const CliResult report = runCli(dir, "report out");
+  EXPECT_EQ(report.code, kExitError);
+  EXPECT_NE(report.err.find("the search study was interrupted (its process " + std::to_string(pid)), std::string::npos)
+      << report.err;
+  EXPECT_NE(report.err.find("--resume"), std::string::npos) << report.err;
+}
+
+TEST(CliResume, TheReportOfAResumedStudyLeftRunningSaysInterrupted) {
+  const fs::path dir = scratch();
+  writeFile(dir / "s.yaml", kShort);
+  ASSERT_EQ(runCli(dir, "search s.yaml --key gait.alpha --bracket 0.2,1.2 --tol 0.1 --maximise "
+                        "forward_velocity_m_per_s --out out")
+                .code,
+            kExitOk);
+  // study.json as a resumed run killed mid-way leaves it: running, by a process that is gone
+  auto study = nlohmann::ordered_json::parse(slurp(dir / "out" / "study.json"));
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  int status = 0;
+  waitpid(dead, &status, 0);
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  study["status"] = "running";
+  study["process"] = {{"pid", dead}, {"host", host}};
+  writeFile(dir / "out" / "study.json", study.dump(2));
+  const CliResult report = runCli(dir, "report out");
+  ASSERT_EQ(report.code, kExitOk) << report.err;
+  const std::string page = slurp(dir / "out" / "report.html");
+  EXPECT_NE(page.find("study.json says running, but the study was interrupted: its process " + std::to_string(dead)),
+            std::string::npos);
+  EXPECT_NE(page.find("\"status\":\"interrupted\""), std::string::npos);
 }
 
 }  // namespace

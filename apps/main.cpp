@@ -6,6 +6,7 @@
 // (its files are written, summary.json says completed: false).
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -20,6 +21,7 @@
 #include "snakesim/actuators/muscle_fit.hpp"
 #include "snakesim/io/mjcf.hpp"
 #include "snakesim/io/output_folder.hpp"
+#include "snakesim/io/progress.hpp"
 #include "snakesim/io/writers.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/sim/run_scenario.hpp"
@@ -47,6 +49,20 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitIncomplete = 3;
 
 bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
+
+// --progress and --progress-interval of every command that runs cases
+struct ProgressArgs {
+  std::string mode = "auto";
+  double interval_s = kDefaultProgressIntervalS;
+  ProgressOutput output() const {
+    const auto m = progressModeByName(mode);
+    if (!m) throw InputError("--progress", 0, mode, "unknown mode; one of auto, always, never");
+    if (!(interval_s > 0.0) || !std::isfinite(interval_s))
+      throw InputError("--progress-interval", 0, "", fmt::format("{} s: the interval must be a number of seconds above 0", interval_s));
+    return progressOutput(*m, interval_s, stderrIsTerminal());
+  }
+};
+ProgressArgs g_progress;  // set by the command line
 
 std::vector<Override> parseOverrides(const std::vector<std::string>& texts) {
   std::vector<Override> ovs;
@@ -143,6 +159,7 @@ void printRunSummary(const Scenario& sc, const RunResult& rr, const std::string&
 
 int cmdRun(const std::string& file, const std::vector<std::string>& sets, std::string out, bool out_given,
            bool with_report) {
+  const ProgressOutput progress_output = g_progress.output();
   // everything is checked before anything runs: the scenario, the run's size,
   // the output folder (created and probed for writing)
   if (out_given && out.empty())
@@ -157,14 +174,23 @@ int cmdRun(const std::string& file, const std::vector<std::string>& sets, std::s
   // a report of an earlier run in this folder would no longer match its files
   std::error_code ec;
   std::filesystem::remove(std::filesystem::path(out) / "report.html", ec);
+  // the share simulated: redrawn on a terminal, a line per interval in a file (--progress)
+  ProgressPrinter printer(progress_output);
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto progress_line = [&](double f) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return fmt::format("run: {:3.0f}% ({:.4g} of {:.4g} s simulated, {} elapsed)", 100.0 * f, f * sc.run.duration,
+                       sc.run.duration, clockText(elapsed));
+  };
+  double last_fraction = 0.0;
   std::function<void(double)> progress;
-  if (stderrIsTerminal())
-    progress = [](double f) {
-      std::fprintf(stderr, "\rrun: %3.0f%%", 100.0 * f);
-      std::fflush(stderr);
+  if (progress_output.enabled())
+    progress = [&](double f) {
+      last_fraction = f;
+      if (f < 1.0) printer.update(progress_line(f));  // the end is finish's line
     };
   const RunResult rr = runScenario(sc, *system, data, progress);  // sim/run_scenario.hpp: full or control-oriented model
-  if (progress) std::fprintf(stderr, "\r          \r");
+  printer.finish(progress_line(last_fraction), /*clear=*/true);
   const std::filesystem::path dir(out);
   writeTrajectoryCsv((dir / "trajectory.csv").string(), rr.trajectory);
   writeSummaryJson((dir / "summary.json").string(), sc, *system, rr);
@@ -219,7 +245,7 @@ int cmdSweep(const std::string& file, const std::vector<std::string>& grids, con
   opt.out_dir = out;
   opt.jobs = jobs;
   opt.keep_cases = keep_cases;
-  opt.progress = stderrIsTerminal();
+  opt.progress = g_progress.output();
   const SweepResult res = runSweep(file, opt);
   const std::filesystem::path dir(out);
   fmt::print("sweep: {} cases, {} completed, {} failed{}, {:.3g} s; wrote {} and {}\n", res.cases.size(), res.completed,
@@ -275,7 +301,7 @@ int cmdTaguchi(const std::string& file, const TaguchiArgs& a, const std::vector<
   opt.array = a.array;
   opt.out_dir = out;
   opt.jobs = jobs;
-  opt.progress = stderrIsTerminal();
+  opt.progress = g_progress.output();
   opt.folder_mode = mode;
   const TaguchiResult res = runTaguchi(file, opt);
   const std::filesystem::path dir(out);
@@ -333,7 +359,7 @@ SearchOptions searchOptions(const SearchArgs& a, const std::vector<std::string>&
   o.metric = o.maximise ? a.maximise : a.minimise;
   o.out_dir = out;
   o.folder_mode = mode;
-  o.progress = stderrIsTerminal();
+  o.progress = g_progress.output();
   return o;
 }
 
@@ -532,6 +558,19 @@ int main(int argc, char** argv) {
   optimise_cmd->add_option("--out", out, "output folder: runs.csv, optimise.json, best.yaml")->required();
   add_folder_flags(optimise_cmd);
   optimise_cmd->add_flag("--report", with_report, "also write DIR/report.html");
+
+  // how each command that runs cases shows progress on stderr (io/progress.hpp)
+  for (CLI::App* cmd : {run, sweep, taguchi, search, optimise_cmd}) {
+    cmd->add_option("--progress", g_progress.mode,
+                    "auto (default: redrawn on a terminal, a line every interval otherwise), always (lines, with the "
+                    "start and the end), never")
+        ->type_name("MODE")
+        ->check(CLI::IsMember({"auto", "always", "never"}));
+    cmd->add_option("--progress-interval", g_progress.interval_s,
+                    "seconds between progress lines when they are lines (default 10)")
+        ->type_name("S")
+        ->check(CLI::PositiveNumber);
+  }
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", file, "scenario file (YAML)")->required();

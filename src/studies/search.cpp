@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <nlopt.hpp>
 
+#include "snakesim/io/progress.hpp"
 #include "snakesim/io/writers.hpp"
 #include "snakesim/studies/distributed.hpp"
 #include "snakesim/studies/interrupt.hpp"
@@ -54,8 +55,9 @@ struct SearchCancelled {};
 class CaseEvaluator {
  public:
   CaseEvaluator(const std::string& file, const std::string& text, const std::vector<Override>& base,
-                const std::vector<std::string>& keys, StudyTable* table, bool progress)
-      : file_(file), text_(text), base_(base), keys_(keys), table_(table), progress_(progress) {}
+                const std::vector<std::string>& keys, StudyTable* table, const ProgressOutput& progress,
+                const std::string& name)
+      : file_(file), text_(text), base_(base), keys_(keys), table_(table), progress_(progress), name_(name) {}
 
   std::vector<Override> overridesAt(const std::vector<double>& x) const {
     std::vector<Override> ovs = base_;
@@ -89,14 +91,22 @@ class CaseEvaluator {
       }
       if (cr.cancelled) throw SearchCancelled{};
       if (table_) table_->append(k, studyRowFields(std::to_string(k + 1), params, cr), cr.wall_time_s);
-      if (progress_)
-        std::fprintf(stderr, "\rsearch: %d evaluations (%d read back)   ", k + 1, resumed_);
     }
     cr.index = k;
     cases_.push_back(cr);
     points_.push_back(x);
+    progress_.update(progressLine());
     return cases_.back();
   }
+
+  // "search: 12 evaluations (3 read back, 1 failed)"
+  std::string progressLine() const {
+    int failed = 0;
+    for (const auto& c : cases_) failed += c.completed ? 0 : 1;
+    return fmt::format("{}: {} evaluations ({} read back, {} failed)", name_, cases_.size(), resumed_, failed);
+  }
+  // the last progress line, once the search has ended
+  void finishProgress() { progress_.finish(progressLine()); }
 
   std::vector<CaseResult>& cases() { return cases_; }
   std::vector<std::vector<double>>& points() { return points_; }
@@ -107,7 +117,8 @@ class CaseEvaluator {
   std::vector<Override> base_;
   std::vector<std::string> keys_;
   StudyTable* table_;
-  bool progress_;
+  ProgressPrinter progress_;
+  std::string name_;
   std::vector<CaseResult> cases_;
   std::vector<std::vector<double>> points_;
   int resumed_ = 0;
@@ -413,7 +424,7 @@ SearchResult runGoldenSectionSearch(const std::string& file, const SearchOptions
   if (distributedRank() != 0) return SearchResult{};
   auto table = openTable(o, "search", file, text, {o.key},
                          ojson{{"key", o.key}, {"bracket", {o.bracket_lo, o.bracket_hi}}, {"tol", o.tol}}, "search.json");
-  CaseEvaluator eval(file, text, o.overrides, {o.key}, table.get(), o.progress);
+  CaseEvaluator eval(file, text, o.overrides, {o.key}, table.get(), o.progress, "search");
   SearchResult res;
   bool interrupted = false;
   GoldenSectionResult g;
@@ -431,7 +442,7 @@ SearchResult runGoldenSectionSearch(const std::string& file, const SearchOptions
     interrupted = true;
     res.stop_reason = "interrupted";
   }
-  if (o.progress) std::fprintf(stderr, "\n");
+  eval.finishProgress();
   res.cases = eval.cases();
   res.points = eval.points();
   res.resumed = eval.resumed();
@@ -483,7 +494,7 @@ SearchResult runOptimisation(const std::string& file, const SearchOptions& o) {
   auto table = openTable(o, "optimise", file, text, keys,
                          ojson{{"keys", kj}, {"method", optimiseMethodName(o.method)}, {"constraints", cj}, {"seed", o.seed}},
                          "optimise.json");
-  CaseEvaluator eval(file, text, o.overrides, keys, table.get(), o.progress);
+  CaseEvaluator eval(file, text, o.overrides, keys, table.get(), o.progress, "optimise");
 
   OptimiseProblem p;
   for (const auto& k : o.keys) {
@@ -519,7 +530,7 @@ SearchResult runOptimisation(const std::string& file, const SearchOptions& o) {
     interrupted = true;
     res.stop_reason = "interrupted";
   }
-  if (o.progress) std::fprintf(stderr, "\n");
+  eval.finishProgress();
   res.cases = eval.cases();
   res.points = eval.points();
   res.resumed = eval.resumed();

@@ -66,12 +66,6 @@ ojson valueJson(const std::string& text) {
   return text;
 }
 
-std::string clock(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60)
-                   : fmt::format("{}:{:02d}", s / 60, s % 60);
-}
-
 // Thrown from the progress callback to cancel a running case.
 struct CaseCancelled {};
 
@@ -174,7 +168,7 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int job
                                  const CaseCallback& after_case) {
   RunCasesOptions opt;
   opt.jobs = jobs;
-  opt.progress = progress;
+  if (progress) opt.progress.style = ProgressOutput::Style::Terminal;
   opt.after_case = after_case;
   return runCases(scenarios, opt);
 }
@@ -211,7 +205,7 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, const R
 
 std::vector<CaseResult> runCases(const CaseSource& source, const RunCasesOptions& options) {
   const CaseCallback& after_case = options.after_case;
-  const bool progress = options.progress;
+  const bool progress = options.progress.enabled();
   const int n = static_cast<int>(source.count);
   std::vector<CaseResult> results(n);
   for (int i = 0; i < n; ++i) results[i].index = i;
@@ -300,24 +294,30 @@ std::vector<CaseResult> runCases(const CaseSource& source, const RunCasesOptions
   pool.reserve(threads);
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
 
-  // progress line: cases done, share of the work, time left
+  // progress line: cases done, share of the work, time left (redrawn, or a
+  // plain line per interval: io/progress.hpp)
   const auto start = std::chrono::steady_clock::now();
   if (progress) {
+    ProgressPrinter printer(options.progress);
+    // looked at 4 times a second, or at each interval when that is shorter
+    const auto poll = std::chrono::duration<double>(std::min(0.25, options.progress.interval_s));
     std::unique_lock<std::mutex> lock(mutex);
     while (true) {
-      const bool all = finished.wait_for(lock, std::chrono::milliseconds(250), [&] { return running == 0; });
+      const bool all = finished.wait_for(lock, poll, [&] { return running == 0; });
       double work = 0.0;
       for (const auto& f : fraction) work += f;
       work /= n_todo;
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::string left =
-          work > 0.02 && !all ? fmt::format(", about {} left", clock(elapsed * (1.0 - work) / work)) : "";
-      std::fprintf(stderr, "\rstudy: %d/%d cases done, %d failed, %3.0f%% of the work, %s elapsed%s   ", done.load(),
-                   n_todo, failed.load(), 100.0 * work, clock(elapsed).c_str(), left.c_str());
-      std::fflush(stderr);
-      if (all) break;
+          work > 0.02 && !all ? fmt::format(", about {} left", clockText(elapsed * (1.0 - work) / work)) : "";
+      const std::string line = fmt::format("study: {}/{} cases done, {} failed, {:3.0f}% of the work, {} elapsed{}",
+                                           done.load(), n_todo, failed.load(), 100.0 * work, clockText(elapsed), left);
+      if (all) {
+        printer.finish(line);
+        break;
+      }
+      printer.update(line);
     }
-    std::fprintf(stderr, "\n");
   }
   for (auto& t : pool) t.join();
   if (callback_error) std::rethrow_exception(callback_error);
@@ -476,7 +476,7 @@ SweepResult sweepOf(const std::string& scenario_file, const std::string* given_t
   const std::filesystem::path dir(options.out_dir);
   RunCasesOptions run_opt;
   run_opt.jobs = options.jobs;
-  run_opt.progress = options.progress && !distributedActive();
+  run_opt.progress = distributedActive() ? ProgressOutput{} : options.progress;
   if (options.keep_cases && !options.out_dir.empty())
     run_opt.after_case = [&dir](int i, const Scenario& sc, const System& system, const RunResult& rr) {
       const std::filesystem::path case_dir = dir / "cases" / fmt::format("case_{:04d}", i);

@@ -168,7 +168,7 @@ TaguchiResult runTaguchi(const std::string& scenario_file, const TaguchiOptions&
   // ---- the runs
   RunCasesOptions run_opt;
   run_opt.jobs = options.jobs;
-  run_opt.progress = options.progress && !distributedActive();
+  run_opt.progress = distributedActive() ? ProgressOutput{} : options.progress;
   res.run = runStudyCases(scenarios, ids, params, table.get(), run_opt);
   if (distributedRank() != 0) return res;  // rank 0 analyses and writes
   const ojson counts{{"runs", n_runs}, {"completed", res.run.completed}, {"failed", res.run.failed}};

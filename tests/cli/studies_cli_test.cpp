@@ -1,7 +1,7 @@
-// The study commands of the snakesim program (issue 18 items 6, 8): integer
-// keys refused by search and optimise before anything runs, --resume
+// The study commands of the snakesim program (issue 18 items 6, 8, 9):
+// integer keys refused by search and optimise before anything runs, --resume
 // comparing settings by value and reading a study whose process is gone as
-// interrupted.
+// interrupted, and progress lines when stderr is a file (--progress).
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -180,6 +180,64 @@ TEST(CliResume, TheReportOfAResumedStudyLeftRunningSaysInterrupted) {
   EXPECT_NE(page.find("study.json says running, but the study was interrupted: its process " + std::to_string(dead)),
             std::string::npos);
   EXPECT_NE(page.find("\"status\":\"interrupted\""), std::string::npos);
+}
+
+// ---- item 9: progress off a terminal ----------------------------------------------
+
+// The lines of stderr that start with `prefix`.
+std::vector<std::string> linesStarting(const std::string& err, const std::string& prefix) {
+  std::vector<std::string> lines;
+  std::istringstream in(err);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) lines.push_back(line);
+  return lines;
+}
+
+TEST(CliProgress, LinesWhenStderrIsAFileNoneWithNever) {
+  const fs::path dir = scratch();
+  // 1 s simulated at 1e-4 s: some tenths of a second of wall time
+  writeFile(dir / "s.yaml", "name: p\nrobot: {links: 8}\ngait: {type: serpenoid, alpha: 0.3, speed: 0.2}\n"
+                            "integrator: {method: rk4, dt: 1.0e-4}\nrun: {duration: 1}\noutput: {rate: 10}\n");
+  struct Case {
+    std::string args, prefix, last;
+  };
+  const std::vector<Case> cases = {
+      {"run s.yaml --out r1", "run: ", "run: 100% (1 of 1 s simulated"},
+      {"sweep s.yaml --grid gait.alpha=[0.3,0.4] --jobs 1 --out sw", "study: ", "study: 2/2 cases done, 0 failed, 100%"},
+      {"taguchi s.yaml --factor gait.alpha=0.3,0.4 --factor gait.speed=0.1,0.2 --response forward_velocity_m_per_s "
+       "--goal larger --jobs 1 --out tg",
+       "study: ", "study: 4/4 cases done, 0 failed, 100%"},
+      {"search s.yaml --key gait.alpha --bracket 0.2,1.2 --tol 0.15 --maximise forward_velocity_m_per_s --out se",
+       "search: ", "search: "},
+  };
+  for (const auto& c : cases) {
+    for (const char* mode : {"always", "auto"}) {
+      fs::remove_all(dir / c.args.substr(c.args.rfind(' ') + 1));
+      // stderr is a file (runCli): plain lines, no carriage returns
+      const CliResult r = runCli(dir, c.args + " --progress " + mode + " --progress-interval 0.001");
+      ASSERT_EQ(r.code, kExitOk) << c.args << "\n" << r.err;
+      const auto lines = linesStarting(r.err, c.prefix);
+      EXPECT_GE(lines.size(), 2u) << c.args << " " << mode << "\n" << r.err;
+      EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+      ASSERT_FALSE(lines.empty());
+      EXPECT_EQ(lines.back().rfind(c.last, 0), 0u) << lines.back();
+    }
+    fs::remove_all(dir / c.args.substr(c.args.rfind(' ') + 1));
+    const CliResult never = runCli(dir, c.args + " --progress never --progress-interval 0.001");
+    ASSERT_EQ(never.code, kExitOk) << never.err;
+    EXPECT_TRUE(linesStarting(never.err, c.prefix).empty()) << never.err;
+  }
+  // auto at the default interval (10 s): a short run leaves a log quiet; always shows its start and end
+  const CliResult quiet = runCli(dir, "run s.yaml --out r2 --progress auto");
+  EXPECT_TRUE(linesStarting(quiet.err, "run: ").empty()) << quiet.err;
+  const CliResult ends = runCli(dir, "run s.yaml --out r3 --progress always");
+  const auto end_lines = linesStarting(ends.err, "run: ");
+  ASSERT_EQ(end_lines.size(), 2u) << ends.err;
+  EXPECT_EQ(end_lines.back().rfind("run: 100%", 0), 0u) << ends.err;
+  // a mode or an interval that is not one: bad input
+  EXPECT_EQ(runCli(dir, "run s.yaml --out r4 --progress sometimes").code, kExitBadInput);
+  EXPECT_EQ(runCli(dir, "run s.yaml --out r4 --progress-interval 0").code, kExitBadInput);
+  EXPECT_FALSE(fs::exists(dir / "r4"));
 }
 
 }  // namespace

@@ -92,7 +92,7 @@ struct SearchOptions {
   bool maximise = true;
   std::string out_dir;              ///< "" = write nothing
   FolderMode folder_mode = FolderMode::Fresh;
-  bool progress = false;
+  ProgressOutput progress;          ///< a line after evaluations (the CLI's --progress; io/progress.hpp)
   // golden-section (snakesim search)
   std::string key;
   double bracket_lo = 0.0, bracket_hi = 0.0, tol = 1e-3;

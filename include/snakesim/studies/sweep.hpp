@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "snakesim/io/progress.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/metrics/metrics.hpp"
 #include "snakesim/sim/simulate.hpp"
@@ -71,13 +72,13 @@ struct CaseSource {
 
 /// Runs the scenarios on `jobs` threads (0 = all cores). A case that diverges
 /// or throws is a failed case; the others still run. progress: a line on
-/// stderr, updated a few times a second.
+/// stderr redrawn a few times a second (a terminal's progress).
 std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int jobs, bool progress = false,
                                  const CaseCallback& after_case = {});
 
 struct RunCasesOptions {
   int jobs = 0;                 ///< threads; 0 = all cores
-  bool progress = false;        ///< progress line on stderr
+  ProgressOutput progress;      ///< progress on stderr (io/progress.hpp); none by default
   CaseCallback after_case;      ///< see CaseCallback
   /// Called from a worker thread when a case finished (completed or failed;
   /// not when cancelled). Must be thread-safe.
@@ -127,7 +128,7 @@ struct SweepOptions {
   std::string out_dir;              ///< results.csv, sweep.json (and cases/) go here; "" = write nothing
   int jobs = 0;                     ///< threads; 0 = all cores
   bool keep_cases = false;          ///< DIR/cases/case_NNNN/{trajectory.csv, summary.json}
-  bool progress = false;            ///< progress line on stderr (the CLI sets it when stderr is a terminal)
+  ProgressOutput progress;          ///< progress on stderr (the CLI's --progress; io/progress.hpp)
   FolderMode folder_mode = FolderMode::Fresh;  ///< a used out_dir: refuse, --resume or --force
 };
 

@@ -37,7 +37,7 @@ struct TaguchiOptions {
   std::optional<double> target;        ///< nominal-the-best target (required for Nominal)
   std::string out_dir;                 ///< "" = write nothing
   int jobs = 0;
-  bool progress = false;
+  ProgressOutput progress;  ///< progress on stderr (the CLI's --progress; io/progress.hpp)
   FolderMode folder_mode = FolderMode::Fresh;
 };
 

@@ -1,7 +1,7 @@
 #include "snakesim/io/report.hpp"
 
 #include "snakesim/io/writers.hpp"
-#include "snakesim/studies/study_table.hpp"
+#include "snakesim/io/study_status.hpp"
 
 #include <algorithm>
 #include <bit>

@@ -25,6 +25,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "snakesim/io/study_status.hpp"
+
 namespace snakesim {
 
 /// What to do with an output folder that is already used.
@@ -96,26 +98,5 @@ class StudyTable {
 
 /// The identity as JSON (the scenario text by its FNV-1a 64-bit hash).
 nlohmann::ordered_json identityJson(const StudyIdentity& identity);
-
-/// This process as study.json records it while a study runs: pid, host
-/// (gethostname), boot_id (/proc/sys/kernel/random/boot_id) and start_ticks
-/// (field 22 of /proc/PID/stat), so that a later reader can tell whether
-/// that process is still the one running. Under MPI rank 0 writes it.
-nlohmann::ordered_json currentProcessJson();
-
-/// What study.json's status means now.
-struct StudyStatus {
-  /// study.json's "status", except that "running" reads "interrupted" when
-  /// its process is gone: recorded on this host and its pid names no
-  /// process (kill(pid, 0) fails with ESRCH), or another process (another
-  /// start time), or the machine has restarted since (another boot id). On
-  /// another host, or without a recorded process, "running" stays (it cannot
-  /// be checked) and `why` says so.
-  std::string status;
-  std::string why;     ///< one clause for messages ("its process 123 on host h is gone"); "" when status is as written
-  bool alive = false;  ///< status "running" and its process is alive on this host
-};
-/// The status of a study from its study.json (as parsed).
-StudyStatus studyStatus(const nlohmann::ordered_json& study_json);
 
 }  // namespace snakesim

@@ -48,7 +48,25 @@ bool parseDouble(const std::string& s, double& v) {
   return end == t.c_str() + t.size() && std::isfinite(v);
 }
 
-// A value for the results: numbers in shortest form, other text as given.
+// A copy of n with every plain number in shortest form, at any depth (so
+// that [1.0, 2] and [1, 2.0] are one value, as in a resumed study's journal).
+YAML::Node shortestNumbers(const YAML::Node& n) {
+  double v = 0.0;
+  if (n.IsScalar() && n.Tag() != "!" && parseDouble(n.Scalar(), v)) return YAML::Node(formatNumber(v));
+  if (n.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& e : n) out.push_back(shortestNumbers(e));
+    return out;
+  }
+  if (n.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (auto it = n.begin(); it != n.end(); ++it) out[YAML::Clone(it->first)] = shortestNumbers(it->second);
+    return out;
+  }
+  return YAML::Clone(n);
+}
+
+// A value for the results: numbers in shortest form (in lists and maps too), other text as given.
 std::string valueText(const YAML::Node& n) {
   if (n.IsScalar()) {
     double v = 0.0;
@@ -56,7 +74,7 @@ std::string valueText(const YAML::Node& n) {
     return n.Scalar();
   }
   YAML::Emitter e;
-  e << YAML::Flow << n;
+  e << YAML::Flow << shortestNumbers(n);
   return e.c_str();
 }
 

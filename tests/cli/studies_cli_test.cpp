@@ -110,6 +110,14 @@ TEST(CliResume, SettingsAreComparedByValue) {
   const CliResult other = runCli(dir, search + "--set run.duration=0.2 --set 'initial.pose=[0,0,0]' --resume");
   EXPECT_EQ(other.code, kExitBadInput);
   EXPECT_NE(other.err.find("holds another study: overrides differs"), std::string::npos) << other.err;
+  // a sweep's list values too: [0.0, 0, 0] is [0, 0.0, 0.0]
+  const std::string sweep = "sweep s.yaml --grid 'initial.pose=[[0, 0, 0], [0.1, 0, 0]]' --out sw";
+  ASSERT_EQ(runCli(dir, sweep).code, kExitOk);
+  const CliResult list = runCli(dir, "sweep s.yaml --grid 'initial.pose=[[0.0, 0, 0.0], [0.10, 0.0, 0]]' --out sw --resume");
+  EXPECT_EQ(list.code, kExitOk) << list.err;
+  EXPECT_NE(list.out.find("(2 read back by --resume)"), std::string::npos) << list.out;
+  const CliResult list_other = runCli(dir, "sweep s.yaml --grid 'initial.pose=[[0, 0, 0], [0.2, 0, 0]]' --out sw --resume");
+  EXPECT_EQ(list_other.code, kExitBadInput) << list_other.err;
 }
 
 // Starts `snakesim ARGS` in `cwd` with stdout and stderr to files there; returns its pid.

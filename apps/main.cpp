@@ -51,6 +51,7 @@ constexpr int kExitIncomplete = 3;
 bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 // --progress and --progress-interval of every command that runs cases
+// (CLI11 checks both; the checks here keep output() sound on its own)
 struct ProgressArgs {
   std::string mode = "auto";
   double interval_s = kDefaultProgressIntervalS;
@@ -58,7 +59,8 @@ struct ProgressArgs {
     const auto m = progressModeByName(mode);
     if (!m) throw InputError("--progress", 0, mode, "unknown mode; one of auto, always, never");
     if (!(interval_s > 0.0) || !std::isfinite(interval_s))
-      throw InputError("--progress-interval", 0, "", fmt::format("{} s: the interval must be a number of seconds above 0", interval_s));
+      throw InputError("--progress-interval", 0, "",
+                       fmt::format("{} s: the interval must be a number of seconds above 0", interval_s));
     return progressOutput(*m, interval_s, stderrIsTerminal());
   }
 };

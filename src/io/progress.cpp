@@ -19,7 +19,9 @@ ProgressOutput progressOutput(ProgressMode mode, double interval_s, bool stderr_
   o.interval_s = interval_s;
   switch (mode) {
     case ProgressMode::Never: break;
-    case ProgressMode::Auto: o.style = stderr_is_terminal ? ProgressOutput::Style::Terminal : ProgressOutput::Style::Lines; break;
+    case ProgressMode::Auto:
+      o.style = stderr_is_terminal ? ProgressOutput::Style::Terminal : ProgressOutput::Style::Lines;
+      break;
     case ProgressMode::Always:
       o.style = ProgressOutput::Style::Lines;
       o.ends = true;
@@ -61,8 +63,9 @@ void ProgressPrinter::finish(const std::string& text, bool clear) {
   finished_ = true;
   if (out_.style == ProgressOutput::Style::Terminal) {
     if (!printed_) return;
+    const size_t pad = shown_ > text.size() ? shown_ - text.size() : 0;
     if (clear) std::fprintf(to_, "\r%s\r", std::string(shown_, ' ').c_str());
-    else std::fprintf(to_, "\r%s%s\n", text.c_str(), std::string(shown_ > text.size() ? shown_ - text.size() : 0, ' ').c_str());
+    else std::fprintf(to_, "\r%s%s\n", text.c_str(), std::string(pad, ' ').c_str());
     std::fflush(to_);
     return;
   }

@@ -113,10 +113,12 @@ TEST(CliResume, SettingsAreComparedByValue) {
   // a sweep's list values too: [0.0, 0, 0] is [0, 0.0, 0.0]
   const std::string sweep = "sweep s.yaml --grid 'initial.pose=[[0, 0, 0], [0.1, 0, 0]]' --out sw";
   ASSERT_EQ(runCli(dir, sweep).code, kExitOk);
-  const CliResult list = runCli(dir, "sweep s.yaml --grid 'initial.pose=[[0.0, 0, 0.0], [0.10, 0.0, 0]]' --out sw --resume");
+  const CliResult list =
+      runCli(dir, "sweep s.yaml --grid 'initial.pose=[[0.0, 0, 0.0], [0.10, 0.0, 0]]' --out sw --resume");
   EXPECT_EQ(list.code, kExitOk) << list.err;
   EXPECT_NE(list.out.find("(2 read back by --resume)"), std::string::npos) << list.out;
-  const CliResult list_other = runCli(dir, "sweep s.yaml --grid 'initial.pose=[[0, 0, 0], [0.2, 0, 0]]' --out sw --resume");
+  const CliResult list_other =
+      runCli(dir, "sweep s.yaml --grid 'initial.pose=[[0, 0, 0], [0.2, 0, 0]]' --out sw --resume");
   EXPECT_EQ(list_other.code, kExitBadInput) << list_other.err;
 }
 

@@ -161,7 +161,8 @@ TEST(StudyFolder, ResumeComparesSettingsByValue) {
   EXPECT_NO_THROW(StudyTable(out, "runs.csv", cols, withSet("initial.pose", "[1.0, 2.0, 0.0]"), FolderMode::Resume));
   EXPECT_NO_THROW(StudyTable(out, "runs.csv", cols, withSet("initial.pose", "[1, 2.00, 0]"), FolderMode::Resume));
   EXPECT_THROW(StudyTable(out, "runs.csv", cols, withSet("initial.pose", "[1, 2]"), FolderMode::Resume), InputError);
-  EXPECT_THROW(StudyTable(out, "runs.csv", cols, withSet("initial.pose", "[1, 2.5, 0]"), FolderMode::Resume), InputError);
+  EXPECT_THROW(StudyTable(out, "runs.csv", cols, withSet("initial.pose", "[1, 2.5, 0]"), FolderMode::Resume),
+               InputError);
   // a number stored as JSON (the bracket, tol) compares by value too
   StudyIdentity tol = withSet("initial.pose", "[1,2,0]");
   tol.parameters["tol"] = 1e-3;

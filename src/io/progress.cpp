@@ -61,11 +61,11 @@ void ProgressPrinter::update(const std::string& text) {
 void ProgressPrinter::finish(const std::string& text, bool clear) {
   if (finished_ || out_.style == ProgressOutput::Style::None) return;
   finished_ = true;
+  // a terminal: the line wiped (if one is shown), or the last state kept on its own line
   if (out_.style == ProgressOutput::Style::Terminal) {
-    if (!printed_) return;
     const size_t pad = shown_ > text.size() ? shown_ - text.size() : 0;
-    if (clear) std::fprintf(to_, "\r%s\r", std::string(shown_, ' ').c_str());
-    else std::fprintf(to_, "\r%s%s\n", text.c_str(), std::string(pad, ' ').c_str());
+    if (clear && printed_) std::fprintf(to_, "\r%s\r", std::string(shown_, ' ').c_str());
+    else if (!clear) std::fprintf(to_, "\r%s%s\n", text.c_str(), std::string(pad, ' ').c_str());
     std::fflush(to_);
     return;
   }

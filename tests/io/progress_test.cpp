@@ -85,12 +85,15 @@ TEST(Progress, ATerminalLineIsRedrawnThenKeptOrWiped) {
     ProgressPrinter w(progressOutput(ProgressMode::Auto, kNever, true), wiped);
     w.update("abc");
     w.finish("abc", /*clear=*/true);
+    // a job that ends before its first update still shows its last state (a study's line)
+    ProgressPrinter quick(progressOutput(ProgressMode::Auto, kNever, true), kept);
+    quick.finish("quick");
     ProgressPrinter n(progressOutput(ProgressMode::Never, kAlways, true), never);
     n.update("x");
     n.finish("y");
   }
   // each redraw blanks what is left of the longer line before it
-  EXPECT_EQ(written(kept), "\rlong line\rshort    \rend  \n");
+  EXPECT_EQ(written(kept), "\rlong line\rshort    \rend  \n\rquick\n");
   EXPECT_EQ(written(wiped), "\rabc\r   \r");
   EXPECT_EQ(written(never), "");
   for (std::FILE* f : {kept, wiped, never}) std::fclose(f);

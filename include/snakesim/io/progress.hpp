@@ -45,8 +45,9 @@ class ProgressPrinter {
   void update(const std::string& text);
   /// The job has ended in state `text`: in Lines style its last line (when
   /// a line was printed before, or with `ends`, and it is not the line
-  /// printed last); on a terminal the line is
-  /// kept (clear = false) or wiped (clear = true). Later calls do nothing.
+  /// printed last); on a terminal the last state is kept on its line
+  /// (clear = false; printed even when no update was) or the line is wiped
+  /// (clear = true). Later calls do nothing.
   void finish(const std::string& text, bool clear = false);
 
  private:

@@ -232,7 +232,10 @@ std::vector<CaseResult> runCases(const CaseSource& source, const RunCasesOptions
   for (int i = 0; i < n; ++i)
     if (options.skip.empty() || !options.skip[i]) todo.push_back(i);
   const int n_todo = static_cast<int>(todo.size());
-  if (n_todo == 0) return results;
+  if (n_todo == 0) {
+    if (options.progress.fraction) options.progress.fraction(1.0);  // nothing left to do: all done
+    return results;
+  }
   int threads = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, n_todo);
 
@@ -330,6 +333,22 @@ std::vector<CaseResult> runCases(const CaseSource& source, const RunCasesOptions
           work > 0.02 && !all ? fmt::format(", about {} left", clockText(elapsed * (1.0 - work) / work)) : "";
       const std::string line = fmt::format("study: {}/{} cases done, {} failed, {:3.0f}% of the work, {} elapsed{}",
                                            done.load(), n_todo, failed.load(), 100.0 * work, clockText(elapsed), left);
+      // the caller's callback, outside the lock: exactly 1 once every case has finished
+      if (options.progress.fraction && !callback_error && (!all || studyInterruptSignal() == 0)) {
+        const double f = all ? 1.0 : work;
+        lock.unlock();
+        std::exception_ptr error;
+        try {
+          options.progress.fraction(f);
+        } catch (...) {
+          error = std::current_exception();
+        }
+        lock.lock();
+        if (error && !callback_error) {
+          callback_error = error;
+          next = n_todo;  // no case starts; the running ones finish
+        }
+      }
       if (all) {
         printer.finish(line);
         break;

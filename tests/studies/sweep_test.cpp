@@ -1,11 +1,13 @@
 // Sweeps: grid parsing and expansion, validation of every grid value before any
 // runs, and small real sweeps through runSweep (results.csv, sweep.json,
 // kept cases, a divergent case).
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -370,6 +372,35 @@ TEST(SweepRun, RunCasesKeepsOrderWithMoreJobsThanCases) {
   }
   // a larger amplitude moves the snake further (speed grows with amplitude)
   EXPECT_LT(std::abs(res[0].metrics.com_displacement_m), std::abs(res[2].metrics.com_displacement_m));
+}
+
+// issue 18 item 9: the progress callback (Python's) ends with exactly 1.0
+// once every case has finished, increasing; one that throws stops new cases
+// and its exception comes out once the running ones are done.
+TEST(SweepRun, TheProgressCallbackEndsWithExactlyOne) {
+  std::vector<Scenario> scs;
+  for (const char* a : {"0.1", "0.2", "0.3", "0.4"})
+    scs.push_back(parseScenario(kTiny, "tiny.yaml", {parseOverride(std::string("gait.alpha=") + a),
+                                                      parseOverride("run.duration=0.5")}));
+  RunCasesOptions opt;
+  opt.jobs = 1;
+  std::vector<double> seen;
+  opt.progress.fraction = [&seen](double f) { seen.push_back(f); };
+  const auto res = runCases(scs, opt);
+  for (const auto& r : res) EXPECT_TRUE(r.completed);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.back(), 1.0);
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1.0), 1);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_GE(seen.front(), 0.0);
+  // a throwing callback: rethrown, and not every case ran after it
+  int calls = 0;
+  opt.progress.fraction = [&calls](double) {
+    ++calls;
+    throw std::runtime_error("stop");
+  };
+  EXPECT_THROW(runCases(scs, opt), std::runtime_error);
+  EXPECT_EQ(calls, 1);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 ///    one at the start and one at the end.
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -29,7 +30,14 @@ struct ProgressOutput {
   Style style = Style::None;
   double interval_s = kDefaultProgressIntervalS;  ///< Lines: wall time between lines (s)
   bool ends = false;                              ///< Lines: also a line at the start and at the end
-  bool enabled() const { return style != Style::None; }
+  /// Also called, if set, with the share of a study's cases done (0..1]
+  /// each time the line is looked at (every 0.25 s at most), the last call
+  /// exactly 1.0 once every case has finished (none when a signal stopped
+  /// the study); from the thread that runs the study (the Python callback).
+  /// An exception from it stops new cases; it is rethrown once the running
+  /// ones have finished.
+  std::function<void(double)> fraction;
+  bool enabled() const { return style != Style::None || static_cast<bool>(fraction); }
 };
 
 /// The output for a mode, given whether stderr is a terminal; interval_s > 0.

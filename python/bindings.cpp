@@ -471,8 +471,10 @@ PYBIND11_MODULE(_snakesim, m) {
   // ---- sweep and keys ----------------------------------------------------------
   m.def(
       "_sweep",
-      [](const py::object& scenario, const py::dict& grid, const py::dict& set, int jobs) {
+      [](const py::object& scenario, const py::dict& grid, const py::dict& set, int jobs, const py::object& progress) {
         if (jobs < 0) throw py::value_error("jobs: expected an int >= 0 (0 = all cores), got " + std::to_string(jobs));
+        if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
+          throw py::type_error("progress: expected None or a callable taking the fraction done");
         std::vector<GridAxis> axes = gridOf(grid);
         std::vector<Override> ovs = overridesOf(set, "--set");
         // runSweep's checks (each grid value before any case; combinations as
@@ -481,6 +483,12 @@ PYBIND11_MODULE(_snakesim, m) {
         opt.grid = axes;
         opt.overrides = ovs;
         opt.jobs = jobs;
+        // the share of the cases done, called with the GIL from the thread that runs the sweep
+        if (!progress.is_none())
+          opt.progress.fraction = [&progress](double f) {
+            py::gil_scoped_acquire acquire;
+            progress(f);
+          };
         SweepResult res;
         if (py::isinstance<py::str>(scenario) || py::hasattr(scenario, "__fspath__")) {
           const std::string path = py::str(py::module_::import("os").attr("fspath")(scenario));
@@ -496,7 +504,7 @@ PYBIND11_MODULE(_snakesim, m) {
         }
         return sweepTable(axes, res.case_values, res.cases);
       },
-      py::arg("scenario"), py::arg("grid"), py::arg("set"), py::arg("jobs"));
+      py::arg("scenario"), py::arg("grid"), py::arg("set"), py::arg("jobs"), py::arg("progress") = py::none());
 
   m.def(
       "_taguchi",

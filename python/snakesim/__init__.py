@@ -122,8 +122,8 @@ def _to_pandas(self):
 Result.to_pandas = _to_pandas
 
 
-def sweep(scenario, grid, set=None, jobs=0):
-    """sweep(scenario, grid, set=None, jobs=0) -> dict of arrays
+def sweep(scenario, grid, set=None, jobs=0, progress=None):
+    """sweep(scenario, grid, set=None, jobs=0, progress=None) -> dict of arrays
 
     Runs the cartesian product of `grid` as `snakesim sweep` does, writing no
     files: each grid value is checked before any case runs (with the other
@@ -138,6 +138,10 @@ def sweep(scenario, grid, set=None, jobs=0):
       "start:stop:step" (stop included) as --grid takes it. The last key
       varies fastest.
     set: {dotted key: value} applied to every case.
+    progress: None or a callable given the share of the cases done (0 to
+      1) about 4 times a second, the last call exactly 1.0 once every case
+      has finished; an exception from it stops new cases and is raised once
+      the running ones have finished.
 
     Returns {"case": int array, each grid key: its values, "completed": bool
     array, every metric of results.csv (float64 arrays, SI units in the
@@ -149,7 +153,7 @@ def sweep(scenario, grid, set=None, jobs=0):
         raise TypeError("grid: expected a non-empty dict of dotted key -> list of values or 'start:stop:step'")
     if not isinstance(jobs, int) or isinstance(jobs, bool):
         raise TypeError(f"jobs: expected an int >= 0 (0 = all cores), got {type(jobs).__name__}")
-    return _snakesim._sweep(scenario, grid, _set_dict(set), jobs)
+    return _snakesim._sweep(scenario, grid, _set_dict(set), jobs, progress)
 
 
 def keys():

@@ -84,3 +84,24 @@ def test_integer_keys_are_refused_before_anything_runs(cli, demo_path, tmp_path,
                                       f"{searcher} searches a continuous interval")
     assert info.value.file == "--key" and info.value.key == "robot.links"
     assert not (tmp_path / "cli").exists() and not (tmp_path / "py").exists()
+
+
+def test_sweep_progress_ends_with_exactly_one(demo_path):
+    # issue 18 item 9: a study's progress callback ends with 1.0 once every case has finished
+    seen = []
+    # about 1 s of cases: some calls before the end (every 0.25 s), then 1.0 once
+    table = snakesim.sweep(demo_path, grid={"gait.alpha": [0.3, 0.4, 0.5]}, set={"run.duration": 3}, jobs=1,
+                           progress=seen.append)
+    assert table["completed"].all()
+    assert seen and seen[-1] == 1.0 and seen.count(1.0) == 1
+    assert seen == sorted(seen) and all(0.0 <= f <= 1.0 for f in seen)
+
+
+def test_sweep_progress_callback_errors(demo_path):
+    def boom(f):
+        raise RuntimeError("stop the sweep")
+
+    with pytest.raises(RuntimeError, match="stop the sweep"):
+        snakesim.sweep(demo_path, grid={"gait.alpha": [0.3, 0.4]}, set={"run.duration": 0.5}, jobs=1, progress=boom)
+    with pytest.raises(TypeError, match="progress"):
+        snakesim.sweep(demo_path, grid={"gait.alpha": [0.3]}, progress=3)

@@ -123,8 +123,8 @@ def _to_pandas(self):
 Result.to_pandas = _to_pandas
 
 
-def sweep(scenario, grid, set=None, jobs=0):
-    """sweep(scenario, grid, set=None, jobs=0) -> dict of arrays
+def sweep(scenario, grid, set=None, jobs=0, progress=None):
+    """sweep(scenario, grid, set=None, jobs=0, progress=None) -> dict of arrays
 
     Runs the cartesian product of `grid` as `snakesim sweep` does, writing no
     files: each grid value is checked before any case runs (with the other
@@ -139,6 +139,10 @@ def sweep(scenario, grid, set=None, jobs=0):
       "start:stop:step" (stop included) as --grid takes it. The last key
       varies fastest.
     set: {dotted key: value} applied to every case.
+    progress: None or a callable given the share of the cases done (0 to
+      1) about 4 times a second, the last call exactly 1.0 once every case
+      has finished; an exception from it stops new cases and is raised once
+      the running ones have finished.
 
     Returns {"case": int array, each grid key: its values, "completed": bool
     array, every metric of results.csv (float64 arrays, SI units in the
@@ -152,7 +156,7 @@ def sweep(scenario, grid, set=None, jobs=0):
     if not isinstance(jobs, int) or isinstance(jobs, bool):
         raise TypeError(f"jobs: expected an int >= 0 (0 = all cores), got {type(jobs).__name__}")
     try:
-        return _snakesim._sweep(scenario, grid, _set_dict(set), jobs)
+        return _snakesim._sweep(scenario, grid, _set_dict(set), jobs, progress)
     except KeyboardInterrupt as e:
         # the study's message speaks of --resume; this sweep keeps no folder to resume
         m = _re.search(r"(\d+ of \d+ cases finished)", str(e))

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <nlopt.hpp>
 
+#include "snakesim/io/progress.hpp"
 #include "snakesim/io/writers.hpp"
 #include "snakesim/studies/distributed.hpp"
 #include "snakesim/studies/interrupt.hpp"
@@ -54,8 +55,9 @@ struct SearchCancelled {};
 class CaseEvaluator {
  public:
   CaseEvaluator(const std::string& file, const std::string& text, const std::vector<Override>& base,
-                const std::vector<std::string>& keys, StudyTable* table, bool progress)
-      : file_(file), text_(text), base_(base), keys_(keys), table_(table), progress_(progress) {}
+                const std::vector<std::string>& keys, StudyTable* table, const ProgressOutput& progress,
+                const std::string& name)
+      : file_(file), text_(text), base_(base), keys_(keys), table_(table), progress_(progress), name_(name) {}
 
   std::vector<Override> overridesAt(const std::vector<double>& x) const {
     std::vector<Override> ovs = base_;
@@ -89,14 +91,22 @@ class CaseEvaluator {
       }
       if (cr.cancelled) throw SearchCancelled{};
       if (table_) table_->append(k, studyRowFields(std::to_string(k + 1), params, cr), cr.wall_time_s);
-      if (progress_)
-        std::fprintf(stderr, "\rsearch: %d evaluations (%d read back)   ", k + 1, resumed_);
     }
     cr.index = k;
     cases_.push_back(cr);
     points_.push_back(x);
+    progress_.update(progressLine());
     return cases_.back();
   }
+
+  // "search: 12 evaluations (3 read back, 1 failed)"
+  std::string progressLine() const {
+    int failed = 0;
+    for (const auto& c : cases_) failed += c.completed ? 0 : 1;
+    return fmt::format("{}: {} evaluations ({} read back, {} failed)", name_, cases_.size(), resumed_, failed);
+  }
+  // the last progress line, once the search has ended
+  void finishProgress() { progress_.finish(progressLine()); }
 
   std::vector<CaseResult>& cases() { return cases_; }
   std::vector<std::vector<double>>& points() { return points_; }
@@ -107,7 +117,8 @@ class CaseEvaluator {
   std::vector<Override> base_;
   std::vector<std::string> keys_;
   StudyTable* table_;
-  bool progress_;
+  ProgressPrinter progress_;
+  std::string name_;
   std::vector<CaseResult> cases_;
   std::vector<std::vector<double>> points_;
   int resumed_ = 0;
@@ -150,6 +161,21 @@ void checkKeysAt(const std::string& file, const std::string& text, const std::ve
   }
 }
 
+// Refuses a key the schema reads as an integer: `searcher` (golden-section
+// search, an NLopt method) picks points of a continuous interval, so every
+// fractional point would fail as a case. Checked before any case runs.
+void refuseIntegerKeys(const Scenario& sc, const std::vector<std::string>& keys, const std::string& searcher) {
+  for (const auto& key : keys) {
+    const auto it = sc.source.integers.find(key);
+    if (it == sc.source.integers.end()) continue;
+    throw InputError("--key", 0, key,
+                     fmt::format("is an integer key (schema type {}): {} searches a continuous interval, so its "
+                                 "fractional points are not values of this key; sweep it instead (snakesim sweep "
+                                 "--grid {}=[...])",
+                                 it->second, searcher, key));
+  }
+}
+
 std::unique_ptr<StudyTable> openTable(const SearchOptions& o, const std::string& kind, const std::string& file,
                                       const std::string& text, const std::vector<std::string>& keys, ojson params,
                                       const std::string& summary_name) {
@@ -171,9 +197,7 @@ void writeSearchFiles(StudyTable& table, const std::string& summary_name, ojson 
   table.writeTable(interrupted ? "interrupted" : "finished", ojson{{"evaluations", res.cases.size()}});
   summary["evaluations"] = res.cases.size();
   summary["resumed"] = res.resumed;
-  int failed = 0;
-  for (const auto& c : res.cases) failed += c.completed ? 0 : 1;
-  summary["failed"] = failed;
+  summary["failed"] = res.failed;
   summary["stop_reason"] = res.stop_reason;
   if (res.best >= 0) {
     ojson best = ojson::object();
@@ -394,13 +418,13 @@ SearchResult runGoldenSectionSearch(const std::string& file, const SearchOptions
   if (!(o.tol > 0.0) || !(o.tol < o.bracket_hi - o.bracket_lo))
     throw InputError("--tol", 0, "", fmt::format("{} must be above 0 and below the bracket's width", formatNumber(o.tol)));
   const std::string text = readFileText(file);
-  loadScenario(file, o.overrides);
+  refuseIntegerKeys(loadScenario(file, o.overrides), {o.key}, "golden-section search");
   checkKeysAt(file, text, o.overrides, {KeyBounds{o.key, o.bracket_lo, o.bracket_hi}});
   // a golden-section search is sequential: under MPI rank 0 runs it alone
   if (distributedRank() != 0) return SearchResult{};
   auto table = openTable(o, "search", file, text, {o.key},
                          ojson{{"key", o.key}, {"bracket", {o.bracket_lo, o.bracket_hi}}, {"tol", o.tol}}, "search.json");
-  CaseEvaluator eval(file, text, o.overrides, {o.key}, table.get(), o.progress);
+  CaseEvaluator eval(file, text, o.overrides, {o.key}, table.get(), o.progress, "search");
   SearchResult res;
   bool interrupted = false;
   GoldenSectionResult g;
@@ -418,11 +442,12 @@ SearchResult runGoldenSectionSearch(const std::string& file, const SearchOptions
     interrupted = true;
     res.stop_reason = "interrupted";
   }
-  if (o.progress) std::fprintf(stderr, "\n");
+  eval.finishProgress();
   res.cases = eval.cases();
   res.points = eval.points();
   res.resumed = eval.resumed();
   res.best = bestCase(res.cases, metric, o.maximise, {});
+  for (const auto& c : res.cases) res.failed += c.completed ? 0 : 1;
   if (table) {
     ojson summary = ojson::object();
     summary["snakesim_version"] = snakesimVersion();
@@ -450,7 +475,11 @@ SearchResult runOptimisation(const std::string& file, const SearchOptions& o) {
     throw InputError("--constraint", 0, "",
                      fmt::format("method {} takes no constraints; use --method cobyla or isres", optimiseMethodName(o.method)));
   const std::string text = readFileText(file);
-  loadScenario(file, o.overrides);
+  {
+    std::vector<std::string> names;
+    for (const auto& k : o.keys) names.push_back(k.key);
+    refuseIntegerKeys(loadScenario(file, o.overrides), names, fmt::format("{} (NLopt)", optimiseMethodName(o.method)));
+  }
   checkKeysAt(file, text, o.overrides, o.keys);
   // NLopt evaluates one point at a time: under MPI rank 0 runs the search alone
   if (distributedRank() != 0) return SearchResult{};
@@ -465,7 +494,7 @@ SearchResult runOptimisation(const std::string& file, const SearchOptions& o) {
   auto table = openTable(o, "optimise", file, text, keys,
                          ojson{{"keys", kj}, {"method", optimiseMethodName(o.method)}, {"constraints", cj}, {"seed", o.seed}},
                          "optimise.json");
-  CaseEvaluator eval(file, text, o.overrides, keys, table.get(), o.progress);
+  CaseEvaluator eval(file, text, o.overrides, keys, table.get(), o.progress, "optimise");
 
   OptimiseProblem p;
   for (const auto& k : o.keys) {
@@ -501,11 +530,12 @@ SearchResult runOptimisation(const std::string& file, const SearchOptions& o) {
     interrupted = true;
     res.stop_reason = "interrupted";
   }
-  if (o.progress) std::fprintf(stderr, "\n");
+  eval.finishProgress();
   res.cases = eval.cases();
   res.points = eval.points();
   res.resumed = eval.resumed();
   res.best = bestCase(res.cases, metric, o.maximise, o.constraints);
+  for (const auto& c : res.cases) res.failed += c.completed ? 0 : 1;
   if (table) {
     ojson summary = ojson::object();
     summary["snakesim_version"] = snakesimVersion();

@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -59,6 +61,71 @@ void writeAllSync(int fd, const std::string& text, const std::string& path) {
   if (::fsync(fd) != 0) throw std::runtime_error(fmt::format("cannot sync {}: {}", path, std::strerror(errno)));
 }
 
+// A plain scalar that is a finite number (a quoted one is text).
+bool yamlNumber(const YAML::Node& n, double& v) {
+  if (!n.IsScalar() || n.Tag() == "!") return false;
+  const std::string& t = n.Scalar();
+  if (t.empty()) return false;
+  char* end = nullptr;
+  v = std::strtod(t.c_str(), &end);
+  return end == t.c_str() + t.size() && std::isfinite(v);
+}
+
+// Two YAML values are the same setting: numbers by value (12 and 12.0),
+// lists and maps entry by entry, other scalars as text.
+bool sameYaml(const YAML::Node& a, const YAML::Node& b) {
+  if (a.Type() != b.Type()) return false;
+  if (a.IsScalar()) {
+    double x = 0.0, y = 0.0;
+    const bool nx = yamlNumber(a, x), ny = yamlNumber(b, y);
+    if (nx || ny) return nx && ny && x == y;
+    return a.Scalar() == b.Scalar() && a.Tag() == b.Tag();
+  }
+  if (a.IsSequence()) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (!sameYaml(a[i], b[i])) return false;
+    return true;
+  }
+  if (a.IsMap()) {
+    if (a.size() != b.size()) return false;
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      if (!it->first.IsScalar()) return false;
+      const YAML::Node other = b[it->first.Scalar()];
+      if (!other.IsDefined() || !sameYaml(it->second, other)) return false;
+    }
+    return true;
+  }
+  return true;  // both null
+}
+
+// Two stored parameters are the same setting: texts (--set values, grid and
+// factor values) read as YAML and compared by value, arrays and objects
+// entry by entry, numbers by value.
+bool sameSetting(const ojson& a, const ojson& b) {
+  if (a.is_string() && b.is_string()) {
+    if (a == b) return true;
+    try {
+      return sameYaml(YAML::Load(a.get<std::string>()), YAML::Load(b.get<std::string>()));
+    } catch (const YAML::Exception&) {
+      return false;
+    }
+  }
+  if (a.is_array() && b.is_array()) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (!sameSetting(a[i], b[i])) return false;
+    return true;
+  }
+  if (a.is_object() && b.is_object()) {
+    if (a.size() != b.size()) return false;
+    for (const auto& [key, value] : a.items())
+      if (!b.contains(key) || !sameSetting(value, b[key])) return false;
+    return true;
+  }
+  return a == b;  // numbers (12 == 12.0), booleans, null
+}
+
 // The first part of two identities that differs, for the --resume message.
 std::string firstDifference(const ojson& was, const ojson& now) {
   if (was.value("kind", "") != now.value("kind", ""))
@@ -69,11 +136,20 @@ std::string firstDifference(const ojson& was, const ojson& now) {
   const ojson& pw = was.contains("parameters") ? was["parameters"] : ojson::object();
   const ojson& pn = now["parameters"];
   for (const auto& [key, value] : pn.items())
-    if (!pw.contains(key) || pw[key] != value)
+    if (!pw.contains(key) || !sameSetting(pw[key], value))
       return fmt::format("{} differs (was {}, now {})", key, pw.contains(key) ? pw[key].dump() : "absent", value.dump());
   for (const auto& [key, value] : pw.items())
     if (!pn.contains(key)) return fmt::format("{} differs (was {}, now absent)", key, value.dump());
   return "";
+}
+
+// The study a used folder holds, for the messages: "a sweep study, interrupted: ...".
+std::string heldStudy(const ojson& study) {
+  const StudyStatus st = studyStatus(study);
+  const ojson id = study.is_object() ? study.value("identity", ojson::object()) : ojson::object();
+  std::string text = fmt::format("a {} study, {}", id.is_object() ? id.value("kind", "?") : "?", st.status);
+  if (!st.why.empty()) text += ": " + st.why;
+  return text;
 }
 
 }  // namespace
@@ -135,9 +211,28 @@ StudyTable::StudyTable(const std::string& dir, const std::string& table_name, co
   const std::string header_line = joinCsv(journal_header);
   const fs::path journal_path = d / kJournal;
 
+  // the study the folder holds, as it stands now (null when there is none or it cannot be read)
+  ojson held;
+  if (used && fs::exists(d / kStudyJson)) {
+    try {
+      held = ojson::parse(readFileText((d / kStudyJson).string()));
+    } catch (const nlohmann::json::exception&) {
+      held = ojson();
+    }
+  }
   if (used && mode == FolderMode::Fresh)
     throw InputError("--out", 0, dir,
-                     "is a used output folder; give --resume to continue the study there or --force to start over");
+                     fmt::format("is a used output folder{}; give --resume to continue the study there or --force to "
+                                 "start over",
+                                 held.is_object() ? " (" + heldStudy(held) + ")" : ""));
+  // a study whose process still runs here is not taken over (two writers of one journal)
+  if (used && mode != FolderMode::Fresh && held.is_object()) {
+    const StudyStatus st = studyStatus(held);
+    if (st.alive)
+      throw InputError(mode == FolderMode::Resume ? "--resume" : "--force", 0, dir,
+                       fmt::format("holds a study that is still running ({}); wait for it to end or stop it first",
+                                   st.why));
+  }
   size_t keep_bytes = 0;  // the journal's complete lines, when resuming
   if (used && mode == FolderMode::Resume) {
     if (!fs::exists(d / kStudyJson))
@@ -253,6 +348,8 @@ void StudyTable::writeStudyJson(const std::string& status, const ojson& extra) {
   j["identity"] = identity_json_;
   j["table"] = table_name_;
   j["finished_cases"] = rows_.size();
+  // while it runs: the process, so that a reader can tell a killed study (studyStatus)
+  if (status == "running") j["process"] = currentProcessJson();
   for (const auto& [key, value] : extra.items()) j[key] = value;
   writeFileAtomic(path(kStudyJson), j.dump(2) + "\n");
 }

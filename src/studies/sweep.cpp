@@ -48,7 +48,25 @@ bool parseDouble(const std::string& s, double& v) {
   return end == t.c_str() + t.size() && std::isfinite(v);
 }
 
-// A value for the results: numbers in shortest form, other text as given.
+// A copy of n with every plain number in shortest form, at any depth (so
+// that [1.0, 2] and [1, 2.0] are one value, as in a resumed study's journal).
+YAML::Node shortestNumbers(const YAML::Node& n) {
+  double v = 0.0;
+  if (n.IsScalar() && n.Tag() != "!" && parseDouble(n.Scalar(), v)) return YAML::Node(formatNumber(v));
+  if (n.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& e : n) out.push_back(shortestNumbers(e));
+    return out;
+  }
+  if (n.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (auto it = n.begin(); it != n.end(); ++it) out[YAML::Clone(it->first)] = shortestNumbers(it->second);
+    return out;
+  }
+  return YAML::Clone(n);
+}
+
+// A value for the results: numbers in shortest form (in lists and maps too), other text as given.
 std::string valueText(const YAML::Node& n) {
   if (n.IsScalar()) {
     double v = 0.0;
@@ -56,7 +74,7 @@ std::string valueText(const YAML::Node& n) {
     return n.Scalar();
   }
   YAML::Emitter e;
-  e << YAML::Flow << n;
+  e << YAML::Flow << shortestNumbers(n);
   return e.c_str();
 }
 
@@ -64,12 +82,6 @@ ojson valueJson(const std::string& text) {
   double v = 0.0;
   if (parseDouble(text, v)) return v;
   return text;
-}
-
-std::string clock(double seconds) {
-  const long s = std::lround(std::max(0.0, seconds));
-  return s >= 3600 ? fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60)
-                   : fmt::format("{}:{:02d}", s / 60, s % 60);
 }
 
 // Thrown from the progress callback to cancel a running case.
@@ -174,7 +186,7 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, int job
                                  const CaseCallback& after_case) {
   RunCasesOptions opt;
   opt.jobs = jobs;
-  opt.progress = progress;
+  if (progress) opt.progress.style = ProgressOutput::Style::Terminal;
   opt.after_case = after_case;
   return runCases(scenarios, opt);
 }
@@ -211,7 +223,7 @@ std::vector<CaseResult> runCases(const std::vector<Scenario>& scenarios, const R
 
 std::vector<CaseResult> runCases(const CaseSource& source, const RunCasesOptions& options) {
   const CaseCallback& after_case = options.after_case;
-  const bool progress = options.progress;
+  const bool progress = options.progress.enabled();
   const int n = static_cast<int>(source.count);
   std::vector<CaseResult> results(n);
   for (int i = 0; i < n; ++i) results[i].index = i;
@@ -220,7 +232,10 @@ std::vector<CaseResult> runCases(const CaseSource& source, const RunCasesOptions
   for (int i = 0; i < n; ++i)
     if (options.skip.empty() || !options.skip[i]) todo.push_back(i);
   const int n_todo = static_cast<int>(todo.size());
-  if (n_todo == 0) return results;
+  if (n_todo == 0) {
+    if (options.progress.fraction) options.progress.fraction(1.0);  // nothing left to do: all done
+    return results;
+  }
   int threads = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, n_todo);
 
@@ -300,24 +315,46 @@ std::vector<CaseResult> runCases(const CaseSource& source, const RunCasesOptions
   pool.reserve(threads);
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
 
-  // progress line: cases done, share of the work, time left
+  // progress line: cases done, share of the work, time left (redrawn, or a
+  // plain line per interval: io/progress.hpp)
   const auto start = std::chrono::steady_clock::now();
   if (progress) {
+    ProgressPrinter printer(options.progress);
+    // looked at 4 times a second, or at each interval when that is shorter
+    const auto poll = std::chrono::duration<double>(std::min(0.25, options.progress.interval_s));
     std::unique_lock<std::mutex> lock(mutex);
     while (true) {
-      const bool all = finished.wait_for(lock, std::chrono::milliseconds(250), [&] { return running == 0; });
+      const bool all = finished.wait_for(lock, poll, [&] { return running == 0; });
       double work = 0.0;
       for (const auto& f : fraction) work += f;
       work /= n_todo;
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::string left =
-          work > 0.02 && !all ? fmt::format(", about {} left", clock(elapsed * (1.0 - work) / work)) : "";
-      std::fprintf(stderr, "\rstudy: %d/%d cases done, %d failed, %3.0f%% of the work, %s elapsed%s   ", done.load(),
-                   n_todo, failed.load(), 100.0 * work, clock(elapsed).c_str(), left.c_str());
-      std::fflush(stderr);
-      if (all) break;
+          work > 0.02 && !all ? fmt::format(", about {} left", clockText(elapsed * (1.0 - work) / work)) : "";
+      const std::string line = fmt::format("study: {}/{} cases done, {} failed, {:3.0f}% of the work, {} elapsed{}",
+                                           done.load(), n_todo, failed.load(), 100.0 * work, clockText(elapsed), left);
+      // the caller's callback, outside the lock: exactly 1 once every case has finished
+      if (options.progress.fraction && !callback_error && (!all || studyInterruptSignal() == 0)) {
+        const double f = all ? 1.0 : work;
+        lock.unlock();
+        std::exception_ptr error;
+        try {
+          options.progress.fraction(f);
+        } catch (...) {
+          error = std::current_exception();
+        }
+        lock.lock();
+        if (error && !callback_error) {
+          callback_error = error;
+          next = n_todo;  // no case starts; the running ones finish
+        }
+      }
+      if (all) {
+        printer.finish(line);
+        break;
+      }
+      printer.update(line);
     }
-    std::fprintf(stderr, "\n");
   }
   for (auto& t : pool) t.join();
   if (callback_error) std::rethrow_exception(callback_error);
@@ -476,7 +513,7 @@ SweepResult sweepOf(const std::string& scenario_file, const std::string* given_t
   const std::filesystem::path dir(options.out_dir);
   RunCasesOptions run_opt;
   run_opt.jobs = options.jobs;
-  run_opt.progress = options.progress && !distributedActive();
+  run_opt.progress = distributedActive() ? ProgressOutput{} : options.progress;
   if (options.keep_cases && !options.out_dir.empty())
     run_opt.after_case = [&dir](int i, const Scenario& sc, const System& system, const RunResult& rr) {
       const std::filesystem::path case_dir = dir / "cases" / fmt::format("case_{:04d}", i);

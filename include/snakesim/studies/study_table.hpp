@@ -9,7 +9,12 @@
 ///    whatever --jobs (or the number of MPI ranks) was; wall times live only
 ///    in timings.csv and journal.csv.
 ///  - DIR/study.json says what the study is (kind, scenario text, the
-///    study's parameters) and how far it got; --resume compares it.
+///    study's parameters) and how far it got; --resume compares it, the
+///    parameters by value (--set run.duration=12 and 12.0, [1,2] and
+///    [1.0,2.0] are the same study). While the study runs it says
+///    "running" and names its process; a study whose process is gone reads
+///    "interrupted" (studyStatus), and one whose process still runs on this
+///    host is not resumed or forced.
 /// A used folder (one that exists and is not empty) is refused unless the
 /// study resumes (the same study) or is forced (the study's files are
 /// removed first).
@@ -19,6 +24,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "snakesim/io/study_status.hpp"
 
 namespace snakesim {
 

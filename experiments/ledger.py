@@ -17,7 +17,7 @@ The tolerances are fixed in TOLERANCES below, before any result is read;
 `status` is decided from them alone. --quick uses coarse grids and short runs
 (for tests of the script, never for the committed ledger).
 """
-import csv, io, json, os, subprocess, sys, time
+import csv, io, json, math, os, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -215,6 +215,10 @@ class Runner:
             rc = r.returncode
             if rc == 2 and self.tasks[name][0] == "search" and os.path.exists(os.path.join(folder, "search.json")):
                 rc = 0 if json.load(open(os.path.join(folder, "search.json"))).get("bracketed") is False else rc
+            # a sweep whose cases did not all run (exit 3) is a result: results.csv says which and why
+            # (its completed and failure columns), and the readers leave those cases out by name
+            if rc == 3 and self.tasks[name][0] == "sweep" and os.path.exists(os.path.join(folder, "results.csv")):
+                rc = 0
             return name, rc, r.stderr.strip().splitlines()[-1:] , time.time() - t0
         with ThreadPoolExecutor(max_workers=self.jobs) as ex:
             for f in as_completed([ex.submit(one, n) for n in self.tasks]):
@@ -408,6 +412,7 @@ def propositions(r, m):
     power_last_cycle_W (eq 28 over the last whole gait cycle: eq 28 is written for one complete cycle, and the
     last one of the 30 s run is the steady state Prop 4 converges to; average_power_cycles_W also holds the
     start-up cycles)."""
+    notrun = {}  # case -> grid points snakesim refused (the body starts inside itself): left out, named
     def cases(name, x, y):
         rows = r.results(name)
         if rows is None:
@@ -415,12 +420,21 @@ def propositions(r, m):
         by = {}
         for row_ in rows:
             n = row_.get("robot.links", "")
-            by.setdefault((f"N {n} " if n else "") + row_["gait.pattern"], []).append((float(row_[x]), float(row_[y])))
+            k = (f"N {n} " if n else "") + row_["gait.pattern"]
+            by.setdefault(k, [])
+            if row_["completed"] != "1":
+                why = "starts inside itself" if "inside itself" in row_.get("failure", "") else "did not complete"
+                point = f"{x.split('.')[-1]} {math.degrees(float(row_[x])):.0f} deg: {why}"
+                if point not in notrun.setdefault(k, []):
+                    notrun[k].append(point)
+                continue
+            by[k].append((float(row_[x]), float(row_[y])))
         return {k: sorted(v) for k, v in by.items()}
     def count(cs, test):
         if cs is None:
             return None
-        fails = [k for k, c in cs.items() if not test(c)]
+        fails = [k + (f" (not run: {'; '.join(notrun[k])})" if notrun.get(k) else "")
+                 for k, c in cs.items() if not test(c)]
         return (len(cs) - len(fails), len(cs), fails)
     ys = lambda c: [y for _, y in c]
     rising = lambda c: all(b > a for a, b in zip(ys(c), ys(c)[1:]))

@@ -10,6 +10,8 @@ reading; robot-like case) with one row per (N, gait) case:
   alpha peak      the alpha of the largest speed of the alpha sweep
   v rises to      the largest alpha up to which the speed rises strictly
   delta peak      the delta of the largest speed (interior: not an end of the grid)
+  not run         grid points snakesim refuses (the body starts inside itself),
+                  left out of the claims
   P(alpha) rises to, P falls to, P(omega) rises: the same for the power, with
                   both metrics: eq 28 over whole cycles (average_power_cycles_W)
                   / over the last whole cycle (power_last_cycle_W)
@@ -28,12 +30,19 @@ def deg(x):
     return round(math.degrees(x))
 
 
-def cases(path, x):
-    """{(N, gait): [(x, row), ...] sorted by x}"""
+def cases(path, x, refused):
+    """{(N, gait): [(x, row), ...] sorted by x}, the completed runs; a case
+    that did not run (snakesim refuses a body that starts inside itself) is
+    added to refused[(N, gait)] as 'NAME DEG' and left out of the claims."""
     out = {}
     with open(path, newline="") as f:
         for r in csv.DictReader(f):
-            out.setdefault((int(r.get("robot.links", 9)), r["gait.pattern"]), []).append((float(r[x]), r))
+            key = (int(r.get("robot.links", 9)), r["gait.pattern"])
+            out.setdefault(key, [])
+            if r["completed"] != "1":
+                refused.setdefault(key, []).append(f"{x.split('.')[-1]} {deg(float(r[x]))}")
+                continue
+            out[key].append((float(r[x]), r))
     return {k: sorted(v, key=lambda p: p[0]) for k, v in out.items()}
 
 
@@ -80,12 +89,13 @@ def main(argv):
         if missing:
             print(f"{missing[0]}: missing (run experiments/paper001_run_all.sh first)", file=sys.stderr)
             return 2
-        al, om, de = cases(paths["alpha"], "gait.alpha"), cases(paths["omega"], "gait.omega"), \
-            cases(paths["delta"], "gait.delta")
+        refused = {}
+        al, om, de = cases(paths["alpha"], "gait.alpha", refused), cases(paths["omega"], "gait.omega", refused), \
+            cases(paths["delta"], "gait.delta", refused)
         print(f"\n{title} (angles in deg; power as whole cycles / last cycle)\n")
         print("| N | gait | v/omega drift | v(omega) rises | alpha peak | v rises to alpha | delta peak | "
-              "P rises to alpha | P falls to delta | P(omega) rises |")
-        print("|---|---|---|---|---|---|---|---|---|---|")
+              "P rises to alpha | P falls to delta | P(omega) rises | not run (starts inside itself) |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|")
         for key in sorted(al):
             n, gait = key
             a, o, d = al[key], om[key], de[key]
@@ -98,7 +108,8 @@ def main(argv):
                 f"to {both(risesTo, o, o[-1][0])}"
             print(f"| {n} | {gait} | {drift:.1f} % | {v_om} | {deg(peak(a, V))} | "
                   f"{'all' if risesTo(a, V) == a[-1][0] else deg(risesTo(a, V))} | {deg(dp)} ({interior}) | "
-                  f"{both(risesTo, a, a[-1][0])} | {both(fallsTo, d, d[-1][0])} | {p_om} |")
+                  f"{both(risesTo, a, a[-1][0])} | {both(fallsTo, d, d[-1][0])} | {p_om} | "
+                  f"{', '.join(refused.get(key, [])) or '-'} |")
     return 0
 
 

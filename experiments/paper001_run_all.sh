@@ -24,17 +24,26 @@ delta="gait.delta=0.1745329252:1.5707963268:0.1745329252"
 links="robot.links=[5,10,20]"
 patterns="gait.pattern=[lateral_undulation,eel_like]"
 
+# A sweep whose cases did not all run exits 3: lateral undulation at N = 20
+# and delta 10 deg starts coiled through itself and is refused (its row says
+# why; paper001_claims.py lists it). Any other exit stops the script.
+sweep() {
+  local rc=0
+  "$exe" sweep "$@" --force || rc=$?
+  [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || exit "$rc"
+}
+
 # Figs. 4-9: both models, N = 5, 10, 20, both gaits
 for p in alpha omega delta; do
-  "$exe" sweep "$here/paper001_complex.yaml" --grid "$links" --grid "$patterns" --grid "${!p}" \
+  sweep "$here/paper001_complex.yaml" --grid "$links" --grid "$patterns" --grid "${!p}" \
     --out "$out/complex_$p"
   for reading in half_length link_length; do
-    "$exe" sweep "$here/paper001_control_oriented.yaml" --grid "$links" --grid "$patterns" --grid "${!p}" \
+    sweep "$here/paper001_control_oriented.yaml" --grid "$links" --grid "$patterns" --grid "${!p}" \
       --set "environment.water.l_reading=$reading" --out "$out/control_oriented_${reading}_$p"
   done
 done
 # Figs. 13-16 (simulation panels): robot-like case, both gaits
 for p in alpha omega delta; do
-  "$exe" sweep "$here/paper001_robot.yaml" --grid "$patterns" --grid "${!p}" --out "$out/robot_$p"
+  sweep "$here/paper001_robot.yaml" --grid "$patterns" --grid "${!p}" --out "$out/robot_$p"
 done
 echo "paper001: done in $(( $(date +%s) - start )) s; results under $out/*/results.csv"

@@ -31,10 +31,11 @@ def test_sweep_table_matches_single_runs(demo_path):
 @pytest.mark.parametrize("as_object", [False, True])
 def test_sweep_refused_combination_is_a_failed_case(demo_path, as_object):
     # each value is sound with the other key at its first value; the last case
-    # has dt = 2e-4 s longer than its 1.5e-4 s run: that case fails, the others run
+    # has dt = 2e-4 s longer than its 1e-4 s run: that case fails, the others run
+    # (durations are whole numbers of steps: a fixed step is never cut)
     short = {"robot.links": 3, "output.rate": 0}
     scenario = snakesim.load(demo_path, set=short) if as_object else demo_path
-    table = snakesim.sweep(scenario, grid={"run.duration": [0.05, 0.00015], "integrator.dt": [1.0e-4, 2.0e-4]},
+    table = snakesim.sweep(scenario, grid={"run.duration": [0.05, 0.0001], "integrator.dt": [1.0e-4, 2.0e-4]},
                            set=None if as_object else short)
     assert table["completed"].tolist() == [True, True, True, False]
     assert "integrator.dt" in table["failure"][3]

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "convergence_cmd.hpp"
 #include "snakesim/actuators/muscle_fit.hpp"
 #include "snakesim/io/mjcf.hpp"
 #include "snakesim/io/output_folder.hpp"
@@ -557,6 +558,9 @@ int main(int argc, char** argv) {
   fit_cmd->add_option("data", fit_csv, "CSV with the columns force_N, pressure_Pa, length_m")->required();
   fit_cmd->add_option("--out", out, "output folder: muscle_fit.json, muscle_fit.csv")->required();
 
+  cli::ConvergenceArgs conv;
+  CLI::App* convergence_cmd = cli::addConvergenceCommand(app, conv);
+
   std::string report_dir;
   CLI::App* report_cmd = app.add_subcommand("report", "write DIR/report.html for a run, sweep, taguchi, search or optimise folder");
   report_cmd->add_option("dir", report_dir, "a run or study output folder")->required();
@@ -597,6 +601,7 @@ int main(int argc, char** argv) {
     if (taguchi->parsed()) return cmdTaguchi(file, tg, sets, out, jobs, folder_mode, with_report);
     if (search->parsed()) return cmdSearch(file, sa, sets, out, folder_mode, with_report);
     if (optimise_cmd->parsed()) return cmdOptimise(file, sa, sets, out, folder_mode, with_report);
+    if (convergence_cmd->parsed()) return cli::runConvergenceCommand(conv, stderrIsTerminal(), report);
     if (report_cmd->parsed()) {
       report(report_dir);
       return kExitOk;

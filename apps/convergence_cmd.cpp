@@ -55,11 +55,13 @@ int runConvergenceCommand(const ConvergenceArgs& a, bool progress, const std::fu
   // a start given for the other ladder is refused, not ignored
   if (a.dt) {
     if (o.ladder == LadderKind::kTolerance) throw InputError("--dt", 0, "", "is the start of a dt ladder, not of --ladder rtol");
+    if (!o.ladder) o.ladder_option = "--dt";
     o.ladder = LadderKind::kStep;
     o.start = *a.dt;
   }
   if (a.rtol) {
     if (o.ladder == LadderKind::kStep) throw InputError("--rtol", 0, "", "is the start of an rtol ladder, not of --ladder dt");
+    if (!o.ladder) o.ladder_option = "--rtol";
     o.ladder = LadderKind::kTolerance;
     o.start = *a.rtol;
   }

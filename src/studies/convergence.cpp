@@ -208,12 +208,12 @@ ConvergenceResult convergenceOf(const std::string& file, const std::string* give
   const bool fixed = isFixedStep(base.integrator.type);
   res.ladder = o.ladder.value_or(fixed ? LadderKind::kStep : LadderKind::kTolerance);
   if (res.ladder == LadderKind::kTolerance && fixed)
-    throw InputError("--ladder", 0, "rtol",
+    throw InputError(o.ladder_option, 0, "rtol",
                      fmt::format("integrator.method {} is a fixed-step method without error control: use --ladder dt, "
                                  "or --set integrator.method=dormand_prince for a tolerance ladder",
                                  res.method));
   if (res.ladder == LadderKind::kStep && !fixed)
-    throw InputError("--ladder", 0, "dt",
+    throw InputError(o.ladder_option, 0, "dt",
                      fmt::format("integrator.method {} is adaptive: integrator.dt is only its first step; use --ladder "
                                  "rtol, or --set integrator.method=rk4 for a step ladder",
                                  res.method));
@@ -384,7 +384,7 @@ ConvergenceResult convergenceOf(const std::string& file, const std::string* give
     res.note += all_estimated
                     ? fmt::format("; the reference itself is not checked: its error is estimated (Richardson) at {} "
                                   "relative at most{}",
-                                  formatNumber(worst_estimate), worst_estimate > o.tol ? ", MORE than tol" : "")
+                                  fmt::format("{:.3g}", worst_estimate), worst_estimate > o.tol ? ", MORE than tol" : "")
                     : "; the reference itself is not checked and its error could not be estimated for every metric "
                       "(no positive observed order)";
 

@@ -77,6 +77,7 @@ struct ConvergenceOptions {
   std::vector<Override> overrides;    ///< --set, applied before the rung's setting
   std::vector<std::string> metrics;   ///< empty: defaultConvergenceMetrics() (those undefined on every rung are left out)
   std::optional<LadderKind> ladder;   ///< empty: dt for fixed-step methods, rtol for adaptive ones
+  std::string ladder_option = "--ladder";  ///< the option that chose `ladder`, for messages (--ladder, --dt, --rtol)
   std::optional<double> start;        ///< the coarsest rung's dt (s) or rtol; empty: the scenario's
   int rungs = 4;                      ///< 3 to 10
   double tol = 1e-4;                  ///< relative tolerance of the pass test, in (0, 1)

@@ -36,6 +36,7 @@
 #include "snakesim/metrics/metrics.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/sim/run_scenario.hpp"
+#include "snakesim/studies/convergence.hpp"
 #include "snakesim/studies/search.hpp"
 #include "snakesim/studies/study_table.hpp"
 #include "snakesim/studies/sweep.hpp"
@@ -825,4 +826,54 @@ PYBIND11_MODULE(_snakesim, m) {
       "muscle_force(length, pressure) -> tension (N)\n\nPaper 003 eq 37 with its fitted coefficients (eqs 35-36): "
       "the tension (N, >= 0) of a pneumatic muscle at length (m) and gauge pressure (Pa). NumPy arrays broadcast "
       "(float64 result); pressures above 210 kPa are clamped, below 1 kPa the muscle is deflated (0 N).");
+  // ---- convergence (python/snakesim/_convergence.py; studies/convergence.hpp) ------
+  m.def(
+      "_convergence",
+      [](const std::string& path, const std::vector<std::string>& metrics, const std::string& ladder,
+         std::optional<double> dt, std::optional<double> rtol, int rungs, double tol, std::optional<double> floor,
+         const std::string& reference, const py::dict& set, int jobs, const std::string& out, const std::string& mode) {
+        ConvergenceOptions o;
+        o.overrides = overridesOf(set, "--set");
+        for (const auto& m : metrics) metricIndex(m, "--metrics");
+        o.metrics = metrics;
+        if (!ladder.empty() && ladder != "dt" && ladder != "rtol")
+          throw InputError("--ladder", 0, ladder, "expected 'dt' or 'rtol'");
+        if (!ladder.empty()) o.ladder = ladder == "dt" ? LadderKind::kStep : LadderKind::kTolerance;
+        // a start given for the other ladder is refused, as the CLI does
+        if (dt && rtol) throw InputError("--dt", 0, "", "give dt or rtol, not both");
+        if (dt && o.ladder == LadderKind::kTolerance) throw InputError("--dt", 0, "", "is the start of a dt ladder");
+        if (rtol && o.ladder == LadderKind::kStep) throw InputError("--rtol", 0, "", "is the start of an rtol ladder");
+        if (dt) {
+          if (!o.ladder) o.ladder_option = "--dt";
+          o.ladder = LadderKind::kStep;
+          o.start = dt;
+        }
+        if (rtol) {
+          if (!o.ladder) o.ladder_option = "--rtol";
+          o.ladder = LadderKind::kTolerance;
+          o.start = rtol;
+        }
+        o.rungs = rungs;
+        o.tol = tol;
+        if (floor) o.floor = *floor;
+        o.reference_dir = reference;
+        o.jobs = jobs;
+        o.out_dir = out;
+        o.folder_mode = folderModeOf(mode);
+        ConvergenceResult res;
+        {
+          py::gil_scoped_release release;
+          res = runConvergence(path, o);
+        }
+        py::dict d;
+        d["method"] = res.method;
+        d["ladder"] = ladderName(res.ladder);
+        d["cheapest"] = res.analysis.cheapest;
+        d["note"] = res.note;
+        d["resumed"] = res.resumed;
+        return d;
+      },
+      py::arg("path"), py::arg("metrics"), py::arg("ladder"), py::arg("dt"), py::arg("rtol"), py::arg("rungs"),
+      py::arg("tol"), py::arg("floor"), py::arg("reference"), py::arg("set"), py::arg("jobs"), py::arg("out"),
+      py::arg("mode"));
 }

@@ -10,7 +10,7 @@ Scenarios and runs::
 
 The engine for your own loops: System(scenario), system.model,
 system.initial_data(), forward_kinematics, aba, rnea, crba, system.forward,
-step. Studies: sweep(path, grid={...}), taguchi(path, factors={...},
+step. Studies: sweep(path, grid={...}), convergence(path), taguchi(path, factors={...},
 response=...), search(path, key, bracket, maximise=...), optimise(path,
 keys={...}, minimise=...). Scenario keys: keys().
 Units are SI throughout (m, s, kg, rad, N, N m, W, J).
@@ -37,10 +37,11 @@ from ._snakesim import (  # noqa: F401  (the compiled part)
 )
 from . import _snakesim
 from ._studies import StudyTables, optimise, read_table, search, taguchi  # noqa: F401
+from ._convergence import convergence  # noqa: F401
 
 __all__ = [
     "InputError", "Scenario", "Result", "System", "Model", "Data",
-    "load", "scenario_from_dict", "run", "sweep", "taguchi", "search", "optimise", "StudyTables", "read_table", "keys",
+    "load", "scenario_from_dict", "run", "sweep", "taguchi", "search", "optimise", "convergence", "StudyTables", "read_table", "keys",
     "forward_kinematics", "aba", "rnea", "crba", "step", "kinetic_energy", "center_of_mass", "muscle_force",
     "__version__",
 ]

@@ -69,3 +69,5 @@ snakesim_report_test(report_large fixture_report_test.mjs 900 --group large)
 # A muscle run (paper 003): every muscle drawn between its attachment points, coloured by pressure.
 snakesim_report_test(report_muscle muscle_report_test.mjs 600
   --name muscle -- run experiments/paper003_locomotion.yaml --set run.duration=3 --report)
+# A convergence study (tests/report/convergence_report_test.mjs writes its scenario): diverging rungs, the cheapest marked.
+snakesim_report_test(report_convergence convergence_report_test.mjs 300 --name convergence)

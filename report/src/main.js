@@ -6,6 +6,7 @@ import {buildRunPage} from './run.js';
 import {buildSweepPage} from './sweep.js';
 import {buildTaguchiPage} from './taguchi.js';
 import {buildSearchPage} from './search.js';
+import {buildConvergencePage} from './convergence.js';
 import {el} from './util.js';
 
 function start() {
@@ -20,6 +21,7 @@ function start() {
     if (data.kind === 'sweep') buildSweepPage(root, data, api);
     else if (data.kind === 'taguchi') buildTaguchiPage(root, data, api);
     else if (data.kind === 'search') buildSearchPage(root, data, api);
+    else if (data.kind === 'convergence') buildConvergencePage(root, data, api);
     else buildRunPage(root, data, api);
   } catch (err) {
     root.append(el('div', {class: 'notice-incomplete'}, `This report could not be shown: ${err && err.message}`));

@@ -892,6 +892,22 @@ void writeSearchReport(const std::string& dir) {
   writeFileAtomic(root / "report.html", renderPage("snakesim " + kind + ": " + folder.title(kind), dumpJson(data)));
 }
 
+void writeConvergenceReport(const std::string& dir) {
+  const StudyFolder folder = readStudyFolder(dir);
+  const fs::path& root = folder.root;
+  const fs::path summary_path = root / "convergence.json";
+  if (!fs::exists(summary_path))
+    throw std::runtime_error("report: " + summary_path.string() + " not found (the study stopped before its analysis)");
+  json data = {{"kind", "convergence"},
+               {"generator", json::parse(generatorJson())},
+               {"study", folder.study},
+               {"runs", csvTableJson(folder.runs_path)},
+               {"summary", readJson(summary_path)},
+               {"notes", json::array()}};
+  writeFileAtomic(root / "report.html",
+                  renderPage("snakesim convergence: " + folder.title("convergence"), dumpJson(data)));
+}
+
 void writeReport(const std::string& dir) {
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw std::runtime_error("report: " + dir + ": no such directory");
@@ -902,11 +918,12 @@ void writeReport(const std::string& dir) {
   const std::string kind = studyKind(root);
   if (kind == "taguchi") return writeTaguchiReport(dir);
   if (kind == "search" || kind == "optimise") return writeSearchReport(dir);
+  if (kind == "convergence") return writeConvergenceReport(dir);
   if (has_results) throw std::runtime_error("report: " + (root / "sweep.json").string() + " not found (results.csv is there: a sweep without its sweep.json)");
   if (has_sweep) throw std::runtime_error("report: " + (root / "results.csv").string() + " not found (sweep.json is there: a sweep without its results.csv)");
   throw std::runtime_error("report: " + dir +
                            ": neither a run (no summary.json), a sweep (no results.csv and sweep.json) nor a taguchi, "
-                           "search or optimise study (no study.json naming one)");
+                           "search, optimise or convergence study (no study.json naming one)");
 }
 
 }  // namespace snakesim

@@ -76,6 +76,14 @@ void writeTaguchiReport(const std::string& dir);
 /// evaluations. Throws std::runtime_error naming a missing or bad file.
 void writeSearchReport(const std::string& dir);
 
+/// Writes DIR/report.html for a convergence study (DIR/study.json of kind
+/// "convergence", DIR/runs.csv, DIR/convergence.json): each metric's
+/// relative difference to the reference against the step or tolerance
+/// (log10 of both, with the tolerance drawn), each metric's value against
+/// the setting, and the table of rungs (cost, verdict, failure). Throws
+/// std::runtime_error naming a missing or bad file.
+void writeConvergenceReport(const std::string& dir);
+
 /// Writes DIR/report.html for a run (DIR/summary.json), a sweep
 /// (DIR/results.csv + DIR/sweep.json) or a taguchi, search or optimise study
 /// (DIR/study.json naming its kind), whichever DIR holds. Throws

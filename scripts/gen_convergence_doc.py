@@ -1,13 +1,18 @@
 #!/usr/bin/python3
 """docs/convergence.md: per experiment file, whether its integrator setting is converged (issue 23 item 2).
 
-For each experiments/*.yaml, at the file's own duration, three `snakesim convergence` studies:
+For each experiments/*.yaml, at the file's own duration, four `snakesim convergence` studies:
   rk4  RK4 on dt = 1e-4, 5e-5, 2.5e-5, 1.25e-5 s: the reference is its finest rung (not itself
        checked: its error is the Richardson estimate the study reports)
   own  the file's own method from its own dt (or rtol), 3 rungs, every rung checked against the
        rk4 reference (--reference); left out when the file's setting is RK4 at 1e-4 s (rung 0 of rk4)
   dp   Dormand-Prince 5(4) on rtol = 1e-3 ... 1e-7 (atol keeps the file's atol/rtol ratio),
-       every rung checked against the rk4 reference
+       every rung checked against the rk4 reference; its largest step is the output interval
+  dp_cap  the same with integrator.dt_max = 1 ms: the energy and torque metrics are trapezoidal
+       sums over the steps (src/metrics/metrics.cpp), so a step as long as the output interval
+       (0.1 s at 10 Hz) is a quadrature error of its own; the cap tells it from error control
+A study whose folder holds the same finished study (an earlier run) is read back (--resume), not
+rerun; another study there is replaced (--force).
 Each study's convergence.json is kept under docs/convergence/STEM/; the page is rendered from those
 files alone, and names the sha256 of each file and of the experiment file it came from.
 
@@ -17,7 +22,7 @@ files alone, and names the sha256 of each file and of the experiment file it cam
   gen_convergence_doc.py check [DOC]          exit 1 when the page (DOC: docs/convergence.md) is stale:
                                               not what the kept JSON files render to, an experiment file
                                               changed since its studies ran, or one without studies
-  gen_convergence_doc.py selftest BIN TMP     the three studies of one file at 0.5 s, end to end:
+  gen_convergence_doc.py selftest BIN TMP     the four studies of one file at 0.5 s, end to end:
                                               the rendered row against numbers recomputed here from
                                               the studies' convergence.csv
 """
@@ -39,7 +44,9 @@ RK4_RUNGS = 4
 OWN_RUNGS = 3
 DP_RTOL = 1e-3
 DP_RUNGS = 5
+DP_CAP_S = 1e-3
 SELFTEST_FILE = "demo_serpentine_002"
+STUDIES = ("rk4", "own", "dp", "dp_cap")
 
 
 def sha256(path):
@@ -47,16 +54,23 @@ def sha256(path):
 
 
 def convergence(binary, scenario, out, args):
-    """One study; exit 0 (a rung passes) and 3 (none does) both leave convergence.json."""
-    cmd = [binary, "convergence", str(scenario), "--out", str(out), "--force", "--tol", str(TOL)] + args
-    run = subprocess.run(cmd, capture_output=True, text=True)
+    """One study; exit 0 (a rung passes) and 3 (none does) both leave convergence.json. The same
+    study finished in `out` before is read back (--resume); another one there is replaced (--force)."""
+    cmd = [binary, "convergence", str(scenario), "--out", str(out), "--tol", str(TOL)] + args
+    run = None
+    if (out / "study.json").exists():
+        run = subprocess.run(cmd + ["--resume"], capture_output=True, text=True)
+        if run.returncode == 2 and "holds another study" in run.stderr:
+            run = None
+    if run is None:
+        run = subprocess.run(cmd + ["--force"], capture_output=True, text=True)
     if run.returncode not in (0, 3) or not (out / "convergence.json").exists():
         sys.exit(f"gen_convergence_doc: {' '.join(cmd)} failed ({run.returncode}): {run.stderr.strip()}")
     return json.loads((out / "convergence.json").read_text())
 
 
 def run_file(binary, scenario, work, extra=()):
-    """The three studies of one experiment file into work/{rk4,own,dp}; returns their JSON."""
+    """The four studies of one experiment file into work/{rk4,own,dp,dp_cap}; returns their JSON."""
     extra = list(extra)
     studies = {}
     studies["rk4"] = convergence(binary, scenario, work / "rk4",
@@ -70,6 +84,10 @@ def run_file(binary, scenario, work, extra=()):
     studies["dp"] = convergence(binary, scenario, work / "dp",
                                 extra + ["--set", "integrator.method=dormand_prince", "--rtol", f"{DP_RTOL:g}",
                                          "--rungs", str(DP_RUNGS), "--reference", ref])
+    studies["dp_cap"] = convergence(binary, scenario, work / "dp_cap",
+                                    extra + ["--set", "integrator.method=dormand_prince",
+                                             "--set", f"integrator.dt_max={DP_CAP_S:g}", "--rtol", f"{DP_RTOL:g}",
+                                             "--rungs", str(DP_RUNGS), "--reference", ref])
     return studies
 
 
@@ -97,15 +115,32 @@ def setting(study, rung):
     return f"{study['method']} rtol {r['setting']:g}"
 
 
+def adaptive(study, base):
+    """The cheapest rung of an adaptive study within tol of the reference (or the closest one), its
+    speed-ups over RK4 at 1e-4 s (`base`, rung 0 of rk4) and its order in rtol."""
+    c = study["cheapest"]
+    if c is not None:
+        r = study["rungs"][c["rung"]]
+        return {"setting": f"rtol {r['setting']:g}", "max_rel": r["max_relative_difference"],
+                "speedup": ratio(base["cpu_time_s"], r["cpu_time_s"]),
+                "eval_ratio": ratio(base["evaluations"], r["evaluations"]), "order": orders(study)}
+    # none passes: the closest rung, to say how far it is
+    done = [r for r in study["rungs"] if r["max_relative_difference"] is not None]
+    best = min(done, key=lambda r: r["max_relative_difference"]) if done else None
+    return {"setting": f"none (closest: rtol {best['setting']:g})" if best else "none (no rung completed)",
+            "max_rel": best["max_relative_difference"] if best else None, "speedup": None, "eval_ratio": None,
+            "order": orders(study)}
+
+
 def row_of(stem, studies):
-    """The numbers of one row (dict), from the studies' JSON alone."""
-    rk4, dp = studies["rk4"], studies["dp"]
+    """The numbers of one file's rows (dict), from the studies' JSON alone."""
+    rk4 = studies["rk4"]
     base = rk4["rungs"][0]
     own_study = studies.get("own", rk4)
     own = own_study["rungs"][0]
-    est = [e for e in rk4["reference"]["error_estimate"].values()]
+    est = list(rk4["reference"]["error_estimate"].values())
     est_known = [e for e in est if e is not None]
-    row = {
+    return {
         "file": stem,
         "duration_s": rk4["duration_s"],
         "own": setting(own_study, 0),
@@ -113,39 +148,32 @@ def row_of(stem, studies):
         "own_passes": own["passes"],
         "own_speedup": ratio(base["cpu_time_s"], own["cpu_time_s"]),
         "reference": setting(rk4, len(rk4["rungs"]) - 1),
-        "reference_error": max(est_known) if len(est_known) == len(est) and est else None,
+        "reference_error": max(est_known) if est and len(est_known) == len(est) else None,
         "rk4_max_rel": base["max_relative_difference"],
         "rk4_cheapest": f"{rk4['rungs'][rk4['cheapest']['rung']]['setting']:g}" if rk4["cheapest"] else "none",
         "rk4_order": orders(rk4),
-        "dp_order": orders(dp),
+        "dp": adaptive(studies["dp"], base),
+        "dp_cap": adaptive(studies["dp_cap"], base),
     }
-    c = dp["cheapest"]
-    if c is not None:
-        r = dp["rungs"][c["rung"]]
-        row.update(dp=f"rtol {r['setting']:g}", dp_max_rel=r["max_relative_difference"],
-                   dp_speedup=ratio(base["cpu_time_s"], r["cpu_time_s"]),
-                   dp_eval_ratio=ratio(base["evaluations"], r["evaluations"]))
-    else:
-        # the closest rung, to say how far it is
-        done = [r for r in dp["rungs"] if r["max_relative_difference"] is not None]
-        best = min(done, key=lambda r: r["max_relative_difference"]) if done else None
-        row.update(dp="none", dp_max_rel=best["max_relative_difference"] if best else None,
-                   dp_best=f"rtol {best['setting']:g}" if best else None, dp_speedup=None, dp_eval_ratio=None)
-    return row
 
 
 def metric_lines(stem, studies):
-    """Per metric: the reference, RK4's order and estimated error, DP's differences down its ladder."""
-    rk4, dp = studies["rk4"], studies["dp"]
+    """Per metric: the reference, RK4's order and estimated error, the DP ladders' differences."""
+    rk4 = studies["rk4"]
     lines = []
+    down = lambda st, m: ", ".join(g3(r["metrics"][m]["relative_difference"]) if m in r["metrics"] else "n/a"
+                                   for r in studies[st]["rungs"])
     for m in rk4["metrics"]:
-        dps = ", ".join(g3(r["metrics"][m]["relative_difference"]) if m in r["metrics"] else "n/a" for r in dp["rungs"])
         lines.append(f"| `{m}` | {g3(rk4['reference']['values'][m])} | {g3(rk4['observed_order'][m])} | "
                      f"{g3(rk4['reference']['error_estimate'][m])} | "
-                     f"{g3(rk4['rungs'][0]['metrics'][m]['relative_difference'])} | {dps} | "
-                     f"{g3(dp['observed_order'].get(m))} |")
-    failed = [f"rtol {r['setting']:g}: {r['failure']}" for r in dp["rungs"] if not r["completed"]]
-    failed += [f"RK4 dt {r['setting']:g}: {r['failure']}" for r in rk4["rungs"] if not r["completed"]]
+                     f"{g3(rk4['rungs'][0]['metrics'][m]['relative_difference'])} | {down('dp', m)} | "
+                     f"{g3(studies['dp']['observed_order'].get(m))} | {down('dp_cap', m)} | "
+                     f"{g3(studies['dp_cap']['observed_order'].get(m))} |")
+    failed = []
+    for st in STUDIES:
+        if st in studies:
+            failed += [f"{setting(studies[st], k)}{' (dt_max 1 ms)' if st == 'dp_cap' else ''}: {r['failure']}"
+                       for k, r in enumerate(studies[st]["rungs"]) if not r["completed"]]
     return lines, failed
 
 
@@ -157,7 +185,7 @@ def load_kept():
     """{stem: ({study: json}, source.json, folder)} of docs/convergence/."""
     kept = {}
     for d in sorted(p for p in KEPT.iterdir() if p.is_dir()) if KEPT.exists() else []:
-        studies = {s: json.loads((d / f"{s}.json").read_text()) for s in ("rk4", "own", "dp") if (d / f"{s}.json").exists()}
+        studies = {s: json.loads((d / f"{s}.json").read_text()) for s in STUDIES if (d / f"{s}.json").exists()}
         source = json.loads((d / "source.json").read_text())
         kept[d.name] = (studies, source, d)
     return kept
@@ -166,28 +194,38 @@ def load_kept():
 def render(kept):
     """The generated part of the page."""
     out = [BEGIN, "",
-           f"Tolerance {TOL:g} relative on every metric; speed-ups are CPU-time ratios (thread CPU time of each "
-           "rung, `cpu_time_s` in convergence.json) over RK4 at 1e-4 s, measured in the same `run`; "
-           "`evals` is the ratio of right-hand-side evaluations (deterministic).", "",
-           "| file | s | own setting | own: max rel. diff | own: speed-up | RK4 reference (est. error) | "
-           "RK4 1e-4: max rel. diff | RK4: cheapest dt within tol | RK4 order | Dormand-Prince: cheapest within tol | DP: max rel. diff | "
-           "DP: speed-up (evals) | DP order in rtol |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    details = []
-    for stem, (studies, source, folder) in kept.items():
-        r = row_of(stem, studies)
+           f"Tolerance {TOL:g} relative on every metric. Speed-ups are ratios of CPU time (the thread CPU time "
+           "of each rung, `cpu_time_s` in convergence.json, one rung at a time) to RK4 at 1e-4 s on the same "
+           "machine in the same `run`; in brackets the ratio of right-hand-side evaluations (exact).", "",
+           "### The files' own settings against RK4", "",
+           "| file | s | own setting | max rel. diff | speed-up | RK4 reference (est. error) | "
+           "RK4 1e-4 s: max rel. diff | RK4: cheapest dt within tol | RK4 order |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    rows = [(stem, row_of(stem, studies)) for stem, (studies, _, _) in kept.items()]
+    for stem, r in rows:
         own_ok = "" if r["own_passes"] else " (outside tol)"
-        dp = r["dp"] if r["dp"] != "none" else f"none (closest: {r['dp_best']})"
-        speed = f"{g3(r['dp_speedup'])} ({g3(r['dp_eval_ratio'])})" if r["dp"] != "none" else "-"
         out.append(f"| {stem} | {r['duration_s']:g} | {r['own']} | {g3(r['own_max_rel'])}{own_ok} | "
                    f"{g3(r['own_speedup'])} | {r['reference']} ({g3(r['reference_error'])}) | "
-                   f"{g3(r['rk4_max_rel'])} | {r['rk4_cheapest']} | {r['rk4_order']} | {dp} | {g3(r['dp_max_rel'])} | {speed} | "
-                   f"{r['dp_order']} |")
+                   f"{g3(r['rk4_max_rel'])} | {r['rk4_cheapest']} | {r['rk4_order']} |")
+    out += ["", "### Dormand-Prince 5(4) against the same RK4 reference", "",
+            "| file | DP: cheapest within tol | max rel. diff | speed-up (evals) | order in rtol | "
+            "DP, dt_max 1 ms: cheapest within tol | max rel. diff | speed-up (evals) | order in rtol |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for stem, r in rows:
+        cells = []
+        for st in ("dp", "dp_cap"):
+            a = r[st]
+            speed = f"{g3(a['speedup'])} ({g3(a['eval_ratio'])})" if a["speedup"] is not None else "-"
+            cells.append(f"{a['setting']} | {g3(a['max_rel'])} | {speed} | {a['order']}")
+        out.append(f"| {stem} | {' | '.join(cells)} |")
+    details = []
+    for stem, (studies, source, folder) in kept.items():
         lines, failed = metric_lines(stem, studies)
         rtols = ", ".join(f"{x['setting']:g}" for x in studies["dp"]["rungs"])
         details += [f"### {stem}", "",
-                    f"| metric | RK4 reference | RK4 order | reference error (est.) | RK4 1e-4 rel. diff | "
-                    f"DP rel. diff at rtol {rtols} | DP order |", "|---|---|---|---|---|---|---|"] + lines + [""]
+                    f"| metric | RK4 reference | RK4 order | reference error (est.) | RK4 1e-4 s rel. diff | "
+                    f"DP rel. diff at rtol {rtols} | DP order | DP dt_max 1 ms rel. diff | DP dt_max 1 ms order |",
+                    "|---|---|---|---|---|---|---|---|---|"] + lines + [""]
         if failed:
             details += ["Rungs that did not complete:", ""] + [f"- {f}" for f in failed] + [""]
         undefined = studies["rk4"]["metrics_undefined"]
@@ -287,19 +325,20 @@ def cmd_selftest(binary, tmp):
     got, _ = max_rel("rk4", 0)
     if not math.isclose(got, row["rk4_max_rel"], rel_tol=1e-9, abs_tol=1e-15):
         bad.append(f"rk4 1e-4 max rel diff {row['rk4_max_rel']} in the row, {got} from convergence.csv")
-    # the Dormand-Prince verdict: the cheapest rung and every finer one within tol, the one before it not
-    n = len(studies["dp"]["rungs"])
-    rels = [max_rel("dp", k)[0] for k in range(n)]
-    passing = [k for k in range(n) if all(rels[j] <= TOL for j in range(k, n))]
-    expect = f"rtol {studies['dp']['rungs'][passing[0]]['setting']:g}" if passing else "none"
-    if row["dp"] != expect:
-        bad.append(f"dp cheapest {row['dp']} in the row, {expect} from convergence.csv")
-    if passing:
-        _, r0 = max_rel("rk4", 0)
-        _, rc = max_rel("dp", passing[0])
-        speed = float(r0["cpu_time_s"]) / float(rc["cpu_time_s"])
-        if not math.isclose(speed, row["dp_speedup"], rel_tol=1e-9):
-            bad.append(f"dp speed-up {row['dp_speedup']} in the row, {speed} from convergence.csv")
+    # the Dormand-Prince verdicts: the cheapest rung and every finer one within tol, none before it
+    for st in ("dp", "dp_cap"):
+        n = len(studies[st]["rungs"])
+        rels = [max_rel(st, k)[0] for k in range(n)]
+        passing = [k for k in range(n) if all(rels[j] <= TOL for j in range(k, n))]
+        expect = f"rtol {studies[st]['rungs'][passing[0]]['setting']:g}" if passing else "none"
+        if row[st]["setting"].split(" (")[0] != expect:
+            bad.append(f"{st} cheapest {row[st]['setting']} in the row, {expect} from convergence.csv")
+        if passing:
+            _, r0 = max_rel("rk4", 0)
+            _, rc = max_rel(st, passing[0])
+            speed = float(r0["cpu_time_s"]) / float(rc["cpu_time_s"])
+            if not math.isclose(speed, row[st]["speedup"], rel_tol=1e-9):
+                bad.append(f"{st} speed-up {row[st]['speedup']} in the row, {speed} from convergence.csv")
     # the file runs RK4 at 1e-4 s: its own setting is rung 0 of rk4, no own study is kept
     if "own" in studies or row["own"] != "rk4 dt 0.0001 s":
         bad.append(f"own setting of {SELFTEST_FILE}: {row['own']}, own study {'present' if 'own' in studies else 'absent'}")

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <limits>
 #include <memory>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -167,6 +166,13 @@ OuterReference readReference(const std::string& dir, const std::vector<std::stri
   const ojson& finest = j["rungs"].back();
   OuterReference r;
   for (const auto& name : metrics) {
+    // a metric that study left out as undefined has no reference value (no rung here can pass on it)
+    const ojson& undefined = j.contains("metrics_undefined") ? j["metrics_undefined"] : ojson::array();
+    if (std::find(undefined.begin(), undefined.end(), ojson(name)) != undefined.end()) {
+      r.values.push_back(kNaN);
+      r.error_estimate.push_back(kNaN);
+      continue;
+    }
     if (!finest.contains("metrics") || !finest["metrics"].contains(name))
       throw InputError("--reference", 0, dir,
                        fmt::format("{} does not hold the metric {}; run it with --metrics including it", path, name));

@@ -212,6 +212,29 @@ TEST(Convergence, AToleranceLadderAgainstAnOuterReference) {
   EXPECT_EQ(r.reference_values[0], ref["rungs"][3]["metrics"]["com_displacement_m"]["value"].get<double>());
 }
 
+TEST(Convergence, AMetricTheReferenceLeftOutUndefinedFailsEveryRungInsteadOfThrowing) {
+  const fs::path dir = scratch("outer_undefined");
+  ConvergenceOptions fixed;
+  fixed.out_dir = (dir / "rk4").string();
+  runConvergenceText(kSmooth, "smooth.yaml", fixed);
+  // the reference study as if energy per distance had been undefined on all its rungs
+  const fs::path ref_json = dir / "rk4" / "convergence.json";
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(std::ifstream(ref_json));
+  j["metrics_undefined"] = {"energy_per_distance_J_per_m"};
+  for (auto& r : j["rungs"]) r["metrics"].erase("energy_per_distance_J_per_m");
+  std::ofstream(ref_json) << j.dump(2);
+  ConvergenceOptions dp;
+  dp.overrides = {parseOverride("integrator.method=dormand_prince")};
+  dp.rungs = 3;
+  dp.reference_dir = (dir / "rk4").string();
+  dp.out_dir = (dir / "dp").string();
+  const ConvergenceResult r = runConvergenceText(kSmooth, "smooth.yaml", dp);
+  ASSERT_EQ(r.reference_values.size(), defaultConvergenceMetrics().size());
+  EXPECT_TRUE(std::isnan(r.reference_values[1]));
+  EXPECT_EQ(r.analysis.cheapest, -1);
+  EXPECT_NE(r.note.find("no rung can be checked"), std::string::npos) << r.note;
+}
+
 TEST(Convergence, BadInputIsRefusedBeforeAnythingIsWritten) {
   const fs::path dir = scratch("bad");
   auto refuses = [&](ConvergenceOptions o, const std::string& option) {

@@ -53,17 +53,28 @@ def sha256(path):
     return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()
 
 
+def rel(path):
+    """`path` relative to the repository root when it lies under it, else absolute."""
+    p = pathlib.Path(path).resolve()
+    try:
+        return str(p.relative_to(ROOT))
+    except ValueError:
+        return str(p)
+
+
 def convergence(binary, scenario, out, args):
     """One study; exit 0 (a rung passes) and 3 (none does) both leave convergence.json. The same
     study finished in `out` before is read back (--resume); another one there is replaced (--force)."""
-    cmd = [binary, "convergence", str(scenario), "--out", str(out), "--tol", str(TOL)] + args
+    # paths relative to the repository where they lie in it, so that the kept JSON names no checkout
+    binary = str(pathlib.Path(binary).resolve()) if "/" in str(binary) else str(binary)
+    cmd = [binary, "convergence", rel(scenario), "--out", rel(out), "--tol", str(TOL)] + args
     run = None
     if (out / "study.json").exists():
-        run = subprocess.run(cmd + ["--resume"], capture_output=True, text=True)
+        run = subprocess.run(cmd + ["--resume"], capture_output=True, text=True, cwd=ROOT)
         if run.returncode == 2 and "holds another study" in run.stderr:
             run = None
     if run is None:
-        run = subprocess.run(cmd + ["--force"], capture_output=True, text=True)
+        run = subprocess.run(cmd + ["--force"], capture_output=True, text=True, cwd=ROOT)
     if run.returncode not in (0, 3) or not (out / "convergence.json").exists():
         sys.exit(f"gen_convergence_doc: {' '.join(cmd)} failed ({run.returncode}): {run.stderr.strip()}")
     return json.loads((out / "convergence.json").read_text())
@@ -76,7 +87,7 @@ def run_file(binary, scenario, work, extra=()):
     studies["rk4"] = convergence(binary, scenario, work / "rk4",
                                  extra + ["--set", "integrator.method=rk4", "--dt", f"{RK4_DT:g}",
                                           "--rungs", str(RK4_RUNGS)])
-    ref = str(work / "rk4")
+    ref = rel(work / "rk4")
     own = convergence(binary, scenario, work / "own", extra + ["--rungs", str(OWN_RUNGS), "--reference", ref])
     # the file's own setting is rung 0 of its own ladder; RK4 at 1e-4 s is rung 0 of rk4 already
     if not (own["method"] == "rk4" and math.isclose(own["rungs"][0]["setting"], RK4_DT, rel_tol=1e-12)):

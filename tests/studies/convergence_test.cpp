@@ -192,6 +192,22 @@ TEST(Convergence, ResumeReadsTheRungsBackAndGivesTheSameAnalysis) {
   EXPECT_THROW(runConvergenceText(kSmooth, "smooth.yaml", o), InputError);
 }
 
+TEST(Convergence, TheRunsTableIsTheSameBytesForAnyJobs) {
+  const fs::path dir = scratch("jobs");
+  std::string tables[2];
+  for (int jobs : {1, 2}) {
+    ConvergenceOptions o = options(dir / std::to_string(jobs), "rk4");
+    o.jobs = jobs;
+    runConvergenceText(kSmooth, "smooth.yaml", o);
+    std::ifstream in(dir / std::to_string(jobs) / "runs.csv", std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    tables[jobs - 1] = text.str();
+  }
+  EXPECT_FALSE(tables[0].empty());
+  EXPECT_EQ(tables[0], tables[1]);
+}
+
 TEST(Convergence, AToleranceLadderAgainstAnOuterReference) {
   const fs::path dir = scratch("outer");
   ConvergenceOptions fixed = options(dir / "rk4", "rk4");

@@ -46,7 +46,7 @@ CLI::App* addConvergenceCommand(CLI::App& app, ConvergenceArgs& a) {
   return c;
 }
 
-int runConvergenceCommand(const ConvergenceArgs& a, bool progress, const std::function<void(const std::string&)>& report) {
+int runConvergenceCommand(const ConvergenceArgs& a, const ProgressOutput& progress, const std::function<void(const std::string&)>& report) {
   installStudyInterruptHandlers();
   ConvergenceOptions o;
   for (const auto& s : a.sets) o.overrides.push_back(parseOverride(s));

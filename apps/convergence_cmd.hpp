@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "snakesim/io/progress.hpp"
 #include "snakesim/studies/study_table.hpp"
 
 namespace snakesim::cli {
@@ -30,6 +31,6 @@ CLI::App* addConvergenceCommand(CLI::App& app, ConvergenceArgs& args);
 // Runs it; `report` writes DIR/report.html. Returns the exit code: 0 a rung
 // passes, 3 none passes or the reference did not complete (files written).
 // Throws InputError for bad input.
-int runConvergenceCommand(const ConvergenceArgs& args, bool progress, const std::function<void(const std::string&)>& report);
+int runConvergenceCommand(const ConvergenceArgs& args, const ProgressOutput& progress, const std::function<void(const std::string&)>& report);
 
 }  // namespace snakesim::cli

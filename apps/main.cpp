@@ -590,7 +590,7 @@ int main(int argc, char** argv) {
   optimise_cmd->add_flag("--report", with_report, "also write DIR/report.html");
 
   // how each command that runs cases shows progress on stderr (io/progress.hpp)
-  for (CLI::App* cmd : {run, sweep, taguchi, search, optimise_cmd}) {
+  auto add_progress = [](CLI::App* cmd) {
     cmd->add_option("--progress", g_progress.mode,
                     "auto (default: redrawn on a terminal, a line every interval otherwise), always (lines, with the "
                     "start and the end), never")
@@ -600,7 +600,8 @@ int main(int argc, char** argv) {
                     "seconds between progress lines when they are lines (default 10)")
         ->type_name("S")
         ->check(CLI::PositiveNumber);
-  }
+  };
+  for (CLI::App* cmd : {run, sweep, taguchi, search, optimise_cmd}) add_progress(cmd);
 
   CLI::App* validate = app.add_subcommand("validate", "check a scenario without running it");
   validate->add_option("scenario", file, "scenario file (YAML)")->required();
@@ -627,6 +628,7 @@ int main(int argc, char** argv) {
 
   cli::ConvergenceArgs conv;
   CLI::App* convergence_cmd = cli::addConvergenceCommand(app, conv);
+  add_progress(convergence_cmd);
 
   std::string report_dir;
   CLI::App* report_cmd = app.add_subcommand("report", "write DIR/report.html for a run, sweep, taguchi, search or optimise folder");
@@ -668,7 +670,7 @@ int main(int argc, char** argv) {
     if (taguchi->parsed()) return cmdTaguchi(file, tg, sets, out, jobs, folder_mode, with_report);
     if (search->parsed()) return cmdSearch(file, sa, sets, out, folder_mode, with_report);
     if (optimise_cmd->parsed()) return cmdOptimise(file, sa, sets, out, folder_mode, with_report);
-    if (convergence_cmd->parsed()) return cli::runConvergenceCommand(conv, stderrIsTerminal(), report);
+    if (convergence_cmd->parsed()) return cli::runConvergenceCommand(conv, g_progress.output(), report);
     if (report_cmd->parsed()) {
       report(report_dir);
       return kExitOk;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "snakesim/io/progress.hpp"
 #include "snakesim/scenario/scenario.hpp"
 #include "snakesim/studies/study_table.hpp"
 
@@ -85,7 +86,7 @@ struct ConvergenceOptions {
   std::string reference_dir;          ///< a convergence folder whose finest rung is the reference; "" = this ladder's finest
   std::string out_dir;                ///< required
   int jobs = 1;                       ///< threads; 0 = all cores (1 by default: CPU times are then not shared)
-  bool progress = false;
+  ProgressOutput progress;            ///< progress on stderr (--progress; io/progress.hpp)
   FolderMode folder_mode = FolderMode::Fresh;
 };
 

@@ -58,8 +58,13 @@ controller:
   tau_limit: 0               # no torque limit (paper 002 states none)
 
 integrator:
-  method: rk4
-  dt: 1.0e-4                 # s; paper 000 uses the same step; stable for the v_c band (see above)
+  # Dormand-Prince 5(4) at rtol 1e-6, atol 1e-8 (dt: its first step): every
+  # metric within 1e-4 of RK4 at 1.25e-5 s, 3.9 times cheaper than RK4 at
+  # 1e-4 s (docs/convergence.md; --set integrator.method=rk4 runs RK4 at 1e-4 s)
+  method: dormand_prince
+  dt: 1.0e-4
+  rtol: 1.0e-6
+  atol: 1.0e-8
 
 initial:
   pose: [0, 0, 0]            # tail at the origin, tail link along +x

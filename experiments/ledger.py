@@ -198,7 +198,8 @@ class Runner:
         """A search (snakesim search) with its own options, as a list."""
         if not self.wanted(name):
             return
-        self.tasks[name] = ["search", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name)] + \
+        # --force: the ledger owns its runs folder (a rerun without --reuse replaces the search)
+        self.tasks[name] = ["search", os.path.join(HERE, scenario), "--out", os.path.join(self.out, name), "--force"] + \
                            list(args) + [x for s in sets for x in ("--set", s)]
 
     def execute(self):
@@ -800,6 +801,13 @@ def main(argv):
         r = Runner(exe, os.path.join(out, "runs"), jobs, reuse="--reuse" in argv, only=only)
         plan(r, quick)
         r.execute()
+        # a task that failed is not a row: the ledger stops, and nothing is written (reproduce.sh leaves
+        # docs/ untouched)
+        if r.failed:
+            for name, why in sorted(r.failed.items()):
+                print(f"ledger: {name} failed: {why}", file=sys.stderr)
+            print(f"ledger: {len(r.failed)} task(s) failed; nothing written", file=sys.stderr)
+            return 1
         got = [x for x in rows(r, test_bin) if not only or x["paper"] in only]
         tmp = os.path.join(out, "ledger.csv.tmp")
         with open(tmp, "w", newline="") as f:

@@ -24,7 +24,8 @@
 #  - sweep ranges: alpha 5-60 deg, omega 30-210 deg/s, delta 10-90 deg (not in
 #    the text; chosen to cover Remark 2's small-angle range and beyond, and
 #    to bracket the delta of maximum speed).
-#  - integrator: Dormand-Prince at rtol = atol = 1e-6. The paper used a
+#  - integrator: Dormand-Prince at rtol = atol = 1e-3, steps of at most 1 ms
+#    (below; docs/convergence.md). The paper used a
 #    TR-BDF2 solver at 1e-4 (--set integrator.method=trbdf2 runs SUNDIALS'
 #    TR-BDF2); under computed torque the swim is not stiff and docs/water.md
 #    shows Dormand-Prince is 10-40x cheaper for the same accuracy, and that
@@ -67,7 +68,10 @@ gait:
 
 controller: {type: computed_torque, kp: 20, kd: 5}   # paper 001 eqs 20-21 + 23
 
-integrator: {method: dormand_prince, dt: 1.0e-4, rtol: 1.0e-6, atol: 1.0e-6}
+# dt_max 1 ms: the energy and torque metrics are sums over the steps, which rtol does not
+# control; with the cap every metric is within 1e-6 of RK4 at 1.25e-5 s (without it, at
+# rtol 1e-6, 2e-3 off; docs/convergence.md)
+integrator: {method: dormand_prince, dt: 1.0e-4, rtol: 1.0e-3, atol: 1.0e-3, dt_max: 1.0e-3}
 initial: {pose: [0, 0, 0], joints: reference, base_velocity: zero_momentum}
 run: {duration: 30}          # s (paper 001)
 output: {rate: 10, forward: initial}

@@ -51,7 +51,10 @@ gait:
 
 controller: {type: computed_torque, kp: 20, kd: 5}
 
-integrator: {method: dormand_prince, dt: 1.0e-4, rtol: 1.0e-6, atol: 1.0e-6}
+# dt_max 1 ms: the energy and torque metrics are sums over the steps, which rtol does not
+# control; with the cap every metric is within 1e-6 of RK4 at 1.25e-5 s (without it, at
+# rtol 1e-6, 2e-3 off; docs/convergence.md)
+integrator: {method: dormand_prince, dt: 1.0e-4, rtol: 1.0e-3, atol: 1.0e-3, dt_max: 1.0e-3}
 initial: {pose: [0, 0, 0], joints: reference, base_velocity: zero_momentum}
 run: {duration: 30}
 output: {rate: 10, forward: initial}

@@ -52,8 +52,14 @@ controller:
   tau_limit: 0
 
 integrator:
-  method: rk4
-  dt: 1.0e-4                 # viscous time constant 1 / C_n = 0.18 s: far from any step limit
+  # viscous time constant 1 / C_n = 0.18 s: far from any step limit. Dormand-
+  # Prince 5(4) at rtol 1e-3, atol 1e-5 (dt: its first step): every metric
+  # within 1e-4 of RK4 at 1.25e-5 s, 50 times cheaper than RK4 at 1e-4 s
+  # (docs/convergence.md; --set integrator.method=rk4 runs RK4 at 1e-4 s)
+  method: dormand_prince
+  dt: 1.0e-4
+  rtol: 1.0e-3
+  atol: 1.0e-5
 
 initial:
   pose: [0, 0, 0]

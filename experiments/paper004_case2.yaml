@@ -59,10 +59,16 @@ controller:
   tau_limit: 0
 
 integrator:
-  method: rk4
   # 1e-4 s resolves the sticking phase: its stiffness f_s / l_t = 4e5 N/m on
   # a 1 kg link oscillates at 632 rad/s (0.06 rad per step).
+  # Dormand-Prince 5(4) at rtol 1e-7, atol 1e-9 (dt: its first step) keeps
+  # every metric within 1e-4 of RK4 at 1.25e-5 s, about 5 times cheaper than
+  # RK4 at 1e-4 s, which is 2e-3 (case 1) and 2e-4 (case 2) off it
+  # (docs/convergence.md; --set integrator.method=rk4 runs RK4 at 1e-4 s)
+  method: dormand_prince
   dt: 1.0e-4
+  rtol: 1.0e-7
+  atol: 1.0e-9
 
 initial:
   pose: [0, 0, 0]

@@ -92,8 +92,10 @@ def run_file(binary, scenario, work, extra=()):
     # the file's own setting is rung 0 of its own ladder; RK4 at 1e-4 s is rung 0 of rk4 already
     if not (own["method"] == "rk4" and math.isclose(own["rungs"][0]["setting"], RK4_DT, rel_tol=1e-12)):
         studies["own"] = own
+    # (dt_max 0: the output interval, also for a file that caps its steps)
     studies["dp"] = convergence(binary, scenario, work / "dp",
-                                extra + ["--set", "integrator.method=dormand_prince", "--rtol", f"{DP_RTOL:g}",
+                                extra + ["--set", "integrator.method=dormand_prince", "--set", "integrator.dt_max=0",
+                                         "--rtol", f"{DP_RTOL:g}",
                                          "--rungs", str(DP_RUNGS), "--reference", ref])
     studies["dp_cap"] = convergence(binary, scenario, work / "dp_cap",
                                     extra + ["--set", "integrator.method=dormand_prince",

@@ -47,6 +47,14 @@ class CollectingReporter : public benchmark::ConsoleReporter {
   std::map<std::string, std::map<std::string, double>> counters_;
 };
 
+/// CPU time of the whole process (s): a study runs its cases on worker
+/// threads; on a loaded machine this is less disturbed than wall time.
+inline double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 /// CPU time of the calling thread (s). Batches timed with it are less
 /// disturbed by other processes on a loaded machine than wall time (the
 /// thread's own cache and frequency effects remain).

@@ -48,13 +48,6 @@ double seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// CPU time of the whole process (s): the study runs its cases on worker
-/// threads; on a loaded machine this is less disturbed than wall time.
-double processCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 /// The short cases' duration: kShortSteps steps of the scenario's dt.
 std::string shortDuration() {
@@ -87,9 +80,9 @@ Timed timeIterations(benchmark::State& state, Body body) {
   Timed t;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
-    const double c0 = processCpuSeconds();
+    const double c0 = bench::processCpuSeconds();
     body();
-    t.cpu += processCpuSeconds() - c0;
+    t.cpu += bench::processCpuSeconds() - c0;
     const double dt = seconds(t0);
     state.SetIterationTime(dt);
     t.wall += dt;

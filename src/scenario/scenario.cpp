@@ -911,9 +911,15 @@ std::string controllerTag(const Scenario& s) {
 }
 
 std::string describeScenario(const Scenario& s) {
-  return fmt::format("{} ({} links, {} plane, {} ground, {} gait, {} control, {} dt {} s, {} s)", s.name, s.robot.links,
+  // a fixed-step method by its step; an adaptive one by its tolerance (its dt is only the first step)
+  const IntegratorParams& ip = s.integrator;
+  const std::string step = isFixedStep(ip.type)
+                               ? fmt::format("dt {} s", num(ip.dt))
+                               : fmt::format("rtol {}{}", num(ip.rtol),
+                                             ip.dt_max > 0.0 ? fmt::format(", dt_max {} s", num(ip.dt_max)) : "");
+  return fmt::format("{} ({} links, {} plane, {} ground, {} gait, {} control, {} {}, {} s)", s.name, s.robot.links,
                      s.robot.plane == Plane::kVertical ? "vertical" : "horizontal", s.ground.tag, s.gait.tag,
-                     controllerTag(s), integratorName(s.integrator.type), num(s.integrator.dt), num(s.run.duration));
+                     controllerTag(s), integratorName(ip.type), step, num(s.run.duration));
 }
 
 }  // namespace snakesim

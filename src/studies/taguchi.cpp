@@ -205,12 +205,11 @@ AnovaTable anovaOfCases(const std::vector<std::vector<int>>& case_levels, const 
   return t;
 }
 
-AnovaTable anova(const OrthogonalArray& array, const std::vector<int>& factor_columns,
-                 const std::vector<std::string>& factor_names, const std::vector<double>& y,
-                 const std::vector<std::string>& pool) {
-  const int n = array.runs();
-  if (static_cast<int>(y.size()) != n) throw std::invalid_argument("anova: one response per run");
-  if (factor_columns.size() != factor_names.size()) throw std::invalid_argument("anova: one name per factor column");
+namespace {
+
+// The factors' levels and each run's level of each factor, from the array's factor columns.
+std::pair<std::vector<int>, std::vector<std::vector<int>>> columnsOf(const OrthogonalArray& array,
+                                                                     const std::vector<int>& factor_columns) {
   std::vector<int> levels;
   for (int c : factor_columns) levels.push_back(array.levels[c]);
   std::vector<std::vector<int>> rows;
@@ -219,6 +218,18 @@ AnovaTable anova(const OrthogonalArray& array, const std::vector<int>& factor_co
     for (int c : factor_columns) r.push_back(run[c]);
     rows.push_back(r);
   }
+  return {levels, rows};
+}
+
+}  // namespace
+
+AnovaTable anova(const OrthogonalArray& array, const std::vector<int>& factor_columns,
+                 const std::vector<std::string>& factor_names, const std::vector<double>& y,
+                 const std::vector<std::string>& pool) {
+  const int n = array.runs();
+  if (static_cast<int>(y.size()) != n) throw std::invalid_argument("anova: one response per run");
+  if (factor_columns.size() != factor_names.size()) throw std::invalid_argument("anova: one name per factor column");
+  const auto [levels, rows] = columnsOf(array, factor_columns);
   AnovaTable t = anovaOfCases(rows, levels, factor_names, y, pool);
   int df_columns = 0, df_factors = 0;
   for (int l : levels) df_factors += l - 1;
@@ -283,14 +294,7 @@ std::vector<MainEffect> mainEffects(const OrthogonalArray& array, const std::vec
                                     const std::vector<std::string>& factor_names,
                                     const std::vector<std::vector<std::string>>& factor_values,
                                     const std::vector<double>& sn, const std::vector<double>& response) {
-  std::vector<int> levels;
-  for (int c : factor_columns) levels.push_back(array.levels[c]);
-  std::vector<std::vector<int>> rows;
-  for (const auto& run : array.table) {
-    std::vector<int> r;
-    for (int c : factor_columns) r.push_back(run[c]);
-    rows.push_back(r);
-  }
+  const auto [levels, rows] = columnsOf(array, factor_columns);
   return mainEffectsOfCases(rows, levels, factor_names, factor_values, sn, response);
 }
 

@@ -4,6 +4,7 @@
 // that place them; every experiment file passes, at both of the ledger's
 // link lengths for paper 000's stair (the stair 5 cm ahead of the head).
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,16 @@ namespace fs = std::filesystem;
 const fs::path kExperiments = fs::path(SNAKESIM_SOURCE_DIR) / "experiments";
 const std::string kStair = (kExperiments / "paper000_stair.yaml").string();
 
-// The InputError of building and placing `file` with `sets`, or "" when it is accepted.
-std::string refusal(const std::string& file, const std::vector<std::string>& sets, InputError* out = nullptr) {
+std::vector<Override> overridesOf(const std::vector<std::string>& sets) {
   std::vector<Override> ovs;
   for (const auto& s : sets) ovs.push_back(parseOverride(s));
+  return ovs;
+}
+
+// The InputError of building and placing the scenario `load` reads, or "" when it is accepted.
+std::string refusalOf(const std::function<Scenario()>& load, InputError* out) {
   try {
-    const Scenario sc = loadScenario(file, ovs);
+    const Scenario sc = load();
     const auto system = buildSystem(sc);
     (void)initialData(sc, *system);
   } catch (const InputError& e) {
@@ -33,6 +38,11 @@ std::string refusal(const std::string& file, const std::vector<std::string>& set
     return e.what();
   }
   return "";
+}
+
+// The same for the file `file` with `sets`.
+std::string refusal(const std::string& file, const std::vector<std::string>& sets, InputError* out = nullptr) {
+  return refusalOf([&] { return loadScenario(file, overridesOf(sets)); }, out);
 }
 
 // A 4-link robot in the vertical plane over flat ground, with a stair block.
@@ -47,17 +57,7 @@ run: {duration: 0.01}
 )";
 
 std::string blockRefusal(const std::vector<std::string>& sets, InputError* out = nullptr) {
-  std::vector<Override> ovs;
-  for (const auto& s : sets) ovs.push_back(parseOverride(s));
-  try {
-    const Scenario sc = parseScenario(kBlock, "block.yaml", ovs);
-    const auto system = buildSystem(sc);
-    (void)initialData(sc, *system);
-  } catch (const InputError& e) {
-    if (out) *out = e;
-    return e.what();
-  }
-  return "";
+  return refusalOf([&] { return parseScenario(kBlock, "block.yaml", overridesOf(sets)); }, out);
 }
 
 TEST(InitialCheck, EveryExperimentFileStartsClear) {

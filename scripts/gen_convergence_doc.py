@@ -352,14 +352,20 @@ def cmd_selftest(binary, tmp):
             speed = float(r0["cpu_time_s"]) / float(rc["cpu_time_s"])
             if not math.isclose(speed, row[st]["speedup"], rel_tol=1e-9):
                 bad.append(f"{st} speed-up {row[st]['speedup']} in the row, {speed} from convergence.csv")
-    # the file runs RK4 at 1e-4 s: its own setting is rung 0 of rk4, no own study is kept
-    if "own" in studies or row["own"] != "rk4 dt 0.0001 s":
+    # the file runs Dormand-Prince at rtol 1e-6: its own study is kept, and its rung 0 is the own setting,
+    # checked against the reference as convergence.csv gives it
+    own_setting = "dormand_prince rtol 1e-06"
+    if "own" not in studies or row["own"] != own_setting:
         bad.append(f"own setting of {SELFTEST_FILE}: {row['own']}, own study {'present' if 'own' in studies else 'absent'}")
+    else:
+        got, _ = max_rel("own", 0)
+        if not math.isclose(got, row["own_max_rel"], rel_tol=1e-9, abs_tol=1e-15):
+            bad.append(f"own max rel diff {row['own_max_rel']} in the row, {got} from convergence.csv")
     # the page renders this row
     for s in studies:
         shutil.copy(work / s / "convergence.json", work / f"{s}.json")
     text = render({SELFTEST_FILE: (studies, {"experiment_sha256": sha256(scenario)}, work)})
-    if f"| {SELFTEST_FILE} | 0.5 | rk4 dt 0.0001 s |" not in text:
+    if f"| {SELFTEST_FILE} | 0.5 | {own_setting} |" not in text:
         bad.append("the rendered page has no row for it")
     for b in bad:
         print(f"gen_convergence_doc: selftest: {b}", file=sys.stderr)

@@ -36,11 +36,12 @@ snakesim_report_test(report_stair run_report_test.mjs 600
   --name stair -- run experiments/paper000_stair.yaml --set run.duration=4 --report)
 # A run that diverges says so on top and shows what it computed: joint gains
 # past RK4's stability limit at dt = 1e-4 s (sqrt(kp) dt > 2.78) blow up within
-# 0.1 s. Should the scenario stop diverging, the test marks a copy of the
-# --else run not completed instead (and says so in its output).
+# 0.1 s (RK4 forced: the demo's Dormand-Prince shrinks its steps and
+# completes). Should the scenario stop diverging, the test marks a copy of
+# the --else run not completed instead (and says so in its output).
 snakesim_report_test(report_diverged run_report_test.mjs 600
   --name diverged --diverge -- run ${SNAKESIM_REPORT_DEMO} --set run.duration=3 --set controller.kp=8.1e8
-  --set output.rate=1000
+  --set integrator.method=rk4 --set output.rate=1000
   --else run ${SNAKESIM_REPORT_DEMO} --set run.duration=2)
 # Sweeps: one parameter; two parameters (heat maps) with kept cases (links).
 snakesim_report_test(report_sweep sweep_report_test.mjs 600

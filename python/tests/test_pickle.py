@@ -49,7 +49,7 @@ def test_result_pickles_with_every_field(demo_path):
         _same_result(res, again)
     # a run that stopped early keeps its failure and metrics_before_failure
     # (stiff joint gains at a long step: it diverges)
-    bad = snakesim.run(snakesim.load(demo_path, set={**SHORT, "integrator.dt": 0.01, "output.rate": 10, "run.duration": 1,
+    bad = snakesim.run(snakesim.load(demo_path, set={**SHORT, "integrator.method": "rk4", "integrator.dt": 0.01, "output.rate": 10, "run.duration": 1,
                                                      "controller.kp": 1e6, "controller.kd": 1e3,
                                                      "initial.joints": "straight"}))
     assert not bad.completed

@@ -55,7 +55,8 @@ def test_demo_equals_cli_bit_for_bit(cli, demo_path, tmp_path):
 
 
 def test_trajectory_shapes_and_dtypes(demo_path):
-    sc = snakesim.load(demo_path, set={"run.duration": 0.5})
+    # RK4 at the file's dt (the demo runs Dormand-Prince): 5000 steps of 1e-4 s
+    sc = snakesim.load(demo_path, set={"run.duration": 0.5, "integrator.method": "rk4"})
     res = snakesim.run(sc)
     rows = len(res.trajectory["time_s"])
     # output.rate 100 Hz over 0.5 s: the start row and 50 more
@@ -110,7 +111,9 @@ def test_progress_callback_ends_with_exactly_one(demo_path, duration):
     # sum of hundredths overshoots 1 and missed the end), once, after the
     # others, increasing
     seen = []
-    res = snakesim.run(snakesim.load(demo_path, set={"run.duration": duration}), progress=seen.append)
+    # (RK4's 1e-4 s steps: the first call comes at the first whole percent)
+    res = snakesim.run(snakesim.load(demo_path, set={"run.duration": duration, "integrator.method": "rk4"}),
+                       progress=seen.append)
     assert res.completed
     assert seen[-1] == 1.0 and seen.count(1.0) == 1
     assert seen == sorted(seen) and 0.0 < seen[0] <= 0.011 and len(seen) <= 100

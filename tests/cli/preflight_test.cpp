@@ -273,7 +273,8 @@ TEST(PreflightStep, AFixedStepLongerThanTheOutputIntervalIsRefusedAndNothingIsWr
   // the command: dt 0.1 with rows at 100 Hz once ran 0.01 s steps and reported dt 0.1
   const fs::path dir = scratch();
   const std::string demo = std::string(SNAKESIM_SOURCE_DIR) + "/experiments/demo_serpentine_002.yaml";
-  const CliResult r = runCli(dir, "run " + quote(demo) + " --set integrator.dt=0.1 --set run.duration=1 --out o");
+  const CliResult r = runCli(dir, "run " + quote(demo) +
+                                      " --set integrator.method=rk4 --set integrator.dt=0.1 --set run.duration=1 --out o");
   expectOneLine(r, "--set: integrator.dt: ", "dt 0.1");
   EXPECT_NE(r.err.find("output.rate"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "o"));

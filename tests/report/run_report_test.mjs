@@ -43,6 +43,8 @@ function craftDiverged(src, dst) {
   summary.completed = false;
   summary.failure = `state is not finite at t = ${tBad} s (made by the test from a completed run)`;
   summary.failure_time_s = tBad;
+  // the rows the cut file holds (snakesim report refuses a trajectory.csv shorter than this)
+  summary.trajectory_rows = keep.length - 1;
   fs.writeFileSync(path.join(dst, 'summary.json'), JSON.stringify(summary, null, 2));
 }
 

@@ -20,22 +20,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitOk = 0;
-constexpr int kExitError = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitIncomplete = 3;
 
 using namespace snakesim::clitest;  // runCli, slurp, quote, ... (cli_util.hpp)
 
 fs::path scratch() { return snakesim::clitest::scratch("cli_test"); }
 
-// 3 links, 0.1 s: a run of a few milliseconds.
-const char* kShort = R"(name: short_run
-robot: {links: 3}
-gait: {type: serpenoid, alpha: 0.3, speed: 0.2}
-run: {duration: 0.1}
-output: {rate: 100}
-)";
 
 // ---- bad input: exit 2 and one message "snakesim: error: FILE:LINE: KEY: ..." ----
 

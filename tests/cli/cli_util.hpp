@@ -17,6 +17,20 @@
 
 namespace snakesim::clitest {
 
+/// The program's exit codes (apps/main.cpp): ok, other error, bad input, a run or cases that did not complete.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitError = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitIncomplete = 3;
+
+/// 3 links, 0.1 s: a run of a few milliseconds.
+inline constexpr const char* kShort = R"(name: short_run
+robot: {links: 3}
+gait: {type: serpenoid, alpha: 0.3, speed: 0.2}
+run: {duration: 0.1}
+output: {rate: 100}
+)";
+
 /// A fresh folder SNAKESIM_TEST_TMP/suite/TestSuite.TestName, so ctest may
 /// run the tests in parallel.
 inline std::filesystem::path scratch(const std::string& suite) {

@@ -22,8 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 2;
 // exact data: both fits return the generating coefficients to round-off of the CSV's 17 digits
 constexpr double kCoefTol = 1e-6;
 constexpr double kGravity = 9.81;

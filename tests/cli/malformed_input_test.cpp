@@ -21,7 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitBadInput = 2;
 
 using namespace snakesim::clitest;  // runCli, slurp, quote, ... (cli_util.hpp)
 

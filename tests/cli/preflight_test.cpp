@@ -26,9 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 2;
-constexpr int kExitIncomplete = 3;
 // A refused run must not have simulated: far below the scenario's own run time.
 constexpr double kRefusedWithinS = 2.0;
 // A one-line message stays short (no 300-digit bounds).
@@ -58,13 +55,6 @@ run: {duration: 30}
 output: {rate: 10}
 )";
 
-// 3 links, 0.1 s.
-const char* kShort = R"(name: short_run
-robot: {links: 3}
-gait: {type: serpenoid, alpha: 0.3, speed: 0.2}
-run: {duration: 0.1}
-output: {rate: 100}
-)";
 
 void expectOneLine(const CliResult& r, const std::string& prefix, const std::string& label) {
   EXPECT_EQ(r.code, kExitBadInput) << label << ": " << r.err;

@@ -22,21 +22,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kExitOk = 0;
-constexpr int kExitError = 1;
-constexpr int kExitBadInput = 2;
 
 using namespace snakesim::clitest;  // runCli, slurp, quote, ... (cli_util.hpp)
 
 fs::path scratch() { return snakesim::clitest::scratch("studies_cli_test"); }
 
-// 3 links, 0.1 s: a run of a few milliseconds.
-const char* kShort = R"(name: short_run
-robot: {links: 3}
-gait: {type: serpenoid, alpha: 0.3, speed: 0.2}
-run: {duration: 0.1}
-output: {rate: 100}
-)";
 
 // The last line of stderr.
 std::string lastLine(const std::string& err) {

@@ -6,7 +6,7 @@
 # control-oriented model runs under both readings of its l
 # (environment.water.l_reading: half_length, the file's default, and
 # link_length, Table 2's "length of a link").
-# 12 sweeps, 560 runs of 30 s simulated time (about 11 s on 2 cores).
+# 12 sweeps, 560 runs of 30 s simulated time (about 46 s on 2 cores).
 # experiments/paper001_claims.py OUTDIR prints the claims docs/water.md quotes.
 # Usage: experiments/paper001_run_all.sh [SNAKESIM_BINARY] [OUTDIR]
 # Writes OUTDIR/<model>_<parameter>/results.csv (+ sweep.json).

@@ -6,8 +6,9 @@
 // l (environment.water.l_reading), N = 5, 10, 20, and the robot-like case
 // (n = 9), each with lateral undulation and eel-like motion.
 //
-// The runs are the files' own 30 s: one 30 s swim costs a few ms (Dormand-
-// Prince at 1e-6, docs/water.md), so nothing is shortened and every claim
+// The runs are the files' own 30 s: one 30 s swim costs about 0.1-0.2 s
+// (Dormand-Prince with steps of at most 1 ms, docs/convergence.md), so
+// nothing is shortened and every claim
 // here is the one docs/water.md and the ledger (experiments/ledger.py)
 // report from the same grids. Where a claim does not hold, the case is
 // listed below as an expected failure: a claim that starts to hold, or one

@@ -144,7 +144,8 @@ def row(paper, fig, quantity, unit, paper_value, value, reading, key, fmt="{:.4g
         if isinstance(v, tuple):
             # (held, total[, the cases that fail]): the failing cases named, so the row is per case
             fails = f"; fails: {', '.join(v[2])}" if len(v) > 2 and v[2] else ""
-            return f"{v[0]} of {v[1]} cases{fails}"
+            partial = f"; holds on the points run: {', '.join(v[3])}" if len(v) > 3 and v[3] else ""
+            return f"{v[0]} of {v[1]} cases{fails}{partial}"
         if isinstance(v, str):
             return v
         return fmt.format(v)
@@ -413,30 +414,36 @@ def propositions(r, m):
     power_last_cycle_W (eq 28 over the last whole gait cycle: eq 28 is written for one complete cycle, and the
     last one of the 30 s run is the steady state Prop 4 converges to; average_power_cycles_W also holds the
     start-up cycles)."""
-    notrun = {}  # case -> grid points snakesim refused (the body starts inside itself): left out, named
+    class Cases(dict):
+        """case -> [(x, y), ...] of one sweep; .notrun: case -> the grid points of that sweep snakesim did not run
+        (it refuses a body that starts inside itself), left out of the claim and named in the row"""
+        notrun = None
     def cases(name, x, y):
         rows = r.results(name)
         if rows is None:
             return None
-        by = {}
+        by = Cases()
+        by.notrun = {}
         for row_ in rows:
             n = row_.get("robot.links", "")
             k = (f"N {n} " if n else "") + row_["gait.pattern"]
             by.setdefault(k, [])
             if row_["completed"] != "1":
                 why = "starts inside itself" if "inside itself" in row_.get("failure", "") else "did not complete"
-                point = f"{x.split('.')[-1]} {math.degrees(float(row_[x])):.0f} deg: {why}"
-                if point not in notrun.setdefault(k, []):
-                    notrun[k].append(point)
+                by.notrun.setdefault(k, []).append(f"{x.split('.')[-1]} {math.degrees(float(row_[x])):.0f} deg: {why}")
                 continue
             by[k].append((float(row_[x]), float(row_[y])))
-        return {k: sorted(v) for k, v in by.items()}
+        for k in by:
+            by[k].sort()
+        return by
     def count(cs, test):
         if cs is None:
             return None
-        fails = [k + (f" (not run: {'; '.join(notrun[k])})" if notrun.get(k) else "")
-                 for k, c in cs.items() if not test(c)]
-        return (len(cs) - len(fails), len(cs), fails)
+        named = lambda k: k + (f" (not run: {'; '.join(cs.notrun[k])})" if cs.notrun.get(k) else "")
+        fails = [named(k) for k, c in cs.items() if not test(c)]
+        # a case that holds on the points run, with some not run, is named too
+        partial = [named(k) for k, c in cs.items() if test(c) and cs.notrun.get(k)]
+        return (len(cs) - len(fails), len(cs), fails, partial)
     ys = lambda c: [y for _, y in c]
     rising = lambda c: all(b > a for a, b in zip(ys(c), ys(c)[1:]))
     falling = lambda c: all(b < a for a, b in zip(ys(c), ys(c)[1:]))

@@ -101,7 +101,7 @@ std::vector<PolygonName> polygonNames(const TerrainSpec& t) {
   return names;
 }
 
-// "its front face (facing -x, x = 0.47 m)": the free surface nearest a point, by its outward normal.
+// "a face facing -x at x = 0.47 m": the free surface nearest a point, by its outward normal.
 std::string faceText(const Deepest& d) {
   if (d.corner) return fmt::format("the corner at ({:.4g}, {:.4g}) m", d.nearest.x(), d.nearest.y());
   constexpr double kAxis = 0.999;  // cosine within which a face counts as axis-aligned
